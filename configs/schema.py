@@ -1,0 +1,271 @@
+"""Schemas of the YAML files in `configs/` (pydantic, unknown keys rejected).
+
+Units are SI (metres, kilograms, seconds, radians) unless a key's name says otherwise
+(`*_deg`, `*_percent`, `*_cycles`).
+"""
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+Vec3 = tuple[float, float, float]
+Rgba = tuple[float, float, float, float]
+
+
+class Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+# --- robot -------------------------------------------------------------------------------------
+
+class JointSpec(Strict):
+    name: str
+    parent_link: str
+    child_link: str
+    origin_xyz: Vec3
+    axis: Vec3
+    lower: float
+    upper: float
+    max_torque: float = Field(gt=0)
+    max_velocity: float = Field(gt=0)
+
+
+class LinkSpec(Strict):
+    mass: float = Field(gt=0)
+    com: Vec3
+    inertia: tuple[float, float, float, float, float, float]  # ixx ixy ixz iyy iyz izz
+
+
+class FrameSpec(Strict):
+    parent_link: str
+    xyz: Vec3
+    rpy: Vec3
+
+
+class RobotFigures(Strict):
+    """The manufacturer's figures (configs/robot/nao_h25_v50.yaml)."""
+
+    robot: str
+    units: str
+    provenance: str
+    joints: list[JointSpec]
+    links: dict[str, LinkSpec]
+    frames: dict[str, FrameSpec]
+
+    @model_validator(mode="after")
+    def _links_exist(self) -> "RobotFigures":
+        for joint in self.joints:
+            for link in (joint.parent_link, joint.child_link):
+                if link not in self.links:
+                    raise ValueError(f"joint {joint.name} names link {link!r}, which has no figures")
+        return self
+
+
+class BoxShape(Strict):
+    size: Vec3
+
+
+class SphereShape(Strict):
+    radius: float = Field(gt=0)
+
+
+class CapsuleShape(Strict):
+    radius: float = Field(gt=0)
+    length: float = Field(gt=0)
+
+
+class ShapeSpec(Strict):
+    box: BoxShape | None = None
+    sphere: SphereShape | None = None
+    capsule: CapsuleShape | None = None
+    xyz: Vec3 = (0.0, 0.0, 0.0)
+    rpy: Vec3 = (0.0, 0.0, 0.0)
+    colour: Literal["body", "joint", "team"] | None = None
+    visual_only: bool = False
+
+    @model_validator(mode="after")
+    def _one_geometry(self) -> "ShapeSpec":
+        if sum(g is not None for g in (self.box, self.sphere, self.capsule)) != 1:
+            raise ValueError("a shape needs exactly one of box, sphere, capsule")
+        return self
+
+
+class SoleSpec(Strict):
+    side_margin: float = Field(ge=0)
+    thickness: float = Field(gt=0)
+
+
+class RobotBody(Strict):
+    """Our modelling choices (configs/robot/nao_body.yaml)."""
+
+    sole: SoleSpec
+    team_colours: dict[str, Rgba]
+    body_colour: Rgba
+    joint_colour: Rgba
+    team_coloured_links: list[str]
+    shapes: dict[str, list[ShapeSpec]]
+    extra_frames: dict[str, FrameSpec]
+
+
+# --- field -------------------------------------------------------------------------------------
+
+class GoalSpec(Strict):
+    width: float = Field(gt=0, description="inner distance between the posts")
+    height: float = Field(gt=0, description="height of the crossbar's lower edge")
+    depth: float = Field(gt=0)
+    post_radius: float = Field(gt=0)
+
+
+class AreaSpec(Strict):
+    length: float = Field(gt=0, description="extent from the goal line into the field")
+    width: float = Field(gt=0)
+
+
+class FieldSpec(Strict):
+    """A pitch preset (configs/field/*.yaml); the field frame has its origin at the centre spot,
+    x toward the opponents' goal, y to the left, z up."""
+
+    name: str
+    length: float = Field(gt=0)
+    width: float = Field(gt=0)
+    border: float = Field(ge=0, description="carpet beyond the outer lines")
+    line_width: float = Field(gt=0)
+    centre_circle_radius: float = Field(gt=0)
+    centre_circle_segments: int = Field(ge=4)
+    goal: GoalSpec
+    goal_area: AreaSpec
+    penalty_area: AreaSpec | None = None
+    corner_flag_height: float = Field(gt=0)
+
+
+# --- simulation --------------------------------------------------------------------------------
+
+class PhysicsSpec(Strict):
+    time_step_s: float = Field(gt=0)
+    steps_per_cycle: int = Field(ge=1)
+    solver_iterations: int = Field(ge=1)
+    gravity: float
+
+    @property
+    def cycle_s(self) -> float:
+        return self.time_step_s * self.steps_per_cycle
+
+
+class MotorSpec(Strict):
+    position_gain: float = Field(gt=0)
+    velocity_gain: float = Field(ge=0)
+
+
+class SurfaceSpec(Strict):
+    lateral_friction: float = Field(ge=0)
+    restitution: float = Field(ge=0, le=1)
+
+
+class BallSpec(Strict):
+    radius: float = Field(gt=0)
+    mass: float = Field(gt=0)
+    lateral_friction: float = Field(ge=0)
+    rolling_friction: float = Field(ge=0)
+    spinning_friction: float = Field(ge=0)
+    restitution: float = Field(ge=0, le=1)
+    linear_damping: float = Field(ge=0)
+    angular_damping: float = Field(ge=0)
+
+
+class VisionNoiseSpec(Strict):
+    """After SimSpark's RestrictedVisionPerceptor (the RoboCup 3D Simulation League)."""
+
+    update_cycles: int = Field(ge=1)
+    latency_cycles: int = Field(ge=0)
+    field_of_view_deg: float = Field(gt=0, le=180)
+    distance_sigma_percent: float = Field(ge=0)
+    horizontal_sigma_deg: float = Field(ge=0)
+    vertical_sigma_deg: float = Field(ge=0)
+    calibration_error_m: float = Field(ge=0)
+    max_distance_m: float = Field(gt=0)
+
+
+class SensorNoiseSpec(Strict):
+    enabled: bool
+    joint_angle_sigma_deg: float = Field(ge=0)
+    gyro_sigma_radps: float = Field(ge=0)
+    accelerometer_sigma_mps2: float = Field(ge=0)
+    force_sigma_n: float = Field(ge=0)
+    vision: VisionNoiseSpec
+
+
+class SimSpec(Strict):
+    """Physics, motors, surfaces, ball and sensor noise (configs/sim.yaml)."""
+
+    physics: PhysicsSpec
+    motors: MotorSpec
+    ground: SurfaceSpec
+    foot: SurfaceSpec
+    goal_post: SurfaceSpec
+    ball: BallSpec
+    sensors: SensorNoiseSpec
+    say_max_chars: int = Field(ge=1)
+
+
+# --- behaviors ---------------------------------------------------------------------------------
+
+def check_joint_names(angles: dict[str, float]) -> dict[str, float]:
+    """Every one of the 24 interface joints, and nothing else."""
+    from agent.interface import JOINT_NAMES
+
+    unknown = sorted(set(angles) - set(JOINT_NAMES))
+    missing = [n for n in JOINT_NAMES if n not in angles]
+    if unknown:
+        raise ValueError(f"unknown joint names {unknown}")
+    if missing:
+        raise ValueError(f"missing joints {missing}")
+    return angles
+
+
+class StandSpec(Strict):
+    """The knees-bent ready posture (configs/stand.yaml); angles in degrees by joint name."""
+
+    posture_deg: dict[str, float]
+    transition_speed_fraction: float = Field(gt=0, le=1)
+    min_transition_s: float = Field(ge=0)
+
+    _names = field_validator("posture_deg")(check_joint_names)
+
+
+# --- agent -------------------------------------------------------------------------------------
+
+class OrientationFilterSpec(Strict):
+    """Complementary filter of the torso orientation from the IMU."""
+
+    accelerometer_gain: float = Field(ge=0, le=1, description="per cycle, toward gravity")
+    max_accelerometer_deviation_mps2: float = Field(gt=0)
+
+
+class AgentSpec(Strict):
+    """The agent's own estimation settings (configs/agent.yaml)."""
+
+    orientation_filter: OrientationFilterSpec
+    fallen_tilt_deg: float = Field(gt=0, lt=180)
+
+
+# --- match -------------------------------------------------------------------------------------
+
+class FormationSlot(Strict):
+    role: str
+    x_fraction: float = Field(ge=-0.5, le=0.0, description="of the field length, own half")
+    y_fraction: float = Field(ge=-0.5, le=0.5, description="of the field width")
+    theta_deg: float = 0.0
+
+
+class MatchSpec(Strict):
+    """Default match settings (configs/match.yaml)."""
+
+    field: str
+    team_size: int = Field(ge=1, le=11)
+    duration_s: float = Field(gt=0)
+    progress_every_s: float = Field(gt=0)
+    teams: tuple[str, str]
+    formation: list[FormationSlot]
+    record_fps: float = Field(gt=0)
+    record_size: tuple[int, int]

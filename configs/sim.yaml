@@ -1,0 +1,49 @@
+# The PyBullet world: physics step, motors, surfaces, the ball and the sensor noise model.
+physics:
+  time_step_s: 0.005       # 4 steps per 20 ms agent cycle
+  steps_per_cycle: 4
+  solver_iterations: 30
+  gravity: -9.81
+
+# Every joint tracks its position target with its own torque limit (max_torque) and speed
+# limit (max_velocity) from configs/robot/nao_h25_v50.yaml; these are PyBullet's motor gains.
+motors:
+  position_gain: 0.4
+  velocity_gain: 1.0
+
+ground: {lateral_friction: 1.0, restitution: 0.0}
+foot: {lateral_friction: 1.0, restitution: 0.0}
+goal_post: {lateral_friction: 0.5, restitution: 0.6}
+
+# The RoboCup 3D Simulation League ball. Rolling friction (PyBullet's, in metres of lever arm)
+# makes a rolling ball slow down and stop; damping stands for air drag.
+ball:
+  radius: 0.042
+  mass: 0.026
+  lateral_friction: 0.6
+  rolling_friction: 0.0003
+  spinning_friction: 0.0003
+  restitution: 0.5
+  linear_damping: 0.05
+  angular_damping: 0.05
+
+sensors:
+  enabled: true              # false switches every noise source off, for debugging
+  joint_angle_sigma_deg: 0.05
+  gyro_sigma_radps: 0.005
+  accelerometer_sigma_mps2: 0.05
+  force_sigma_n: 0.1
+  # After SimSpark's RestrictedVisionPerceptor (the league's defaults): Gaussian noise of
+  # distance proportional to distance, small angle noise, and a fixed per-robot calibration
+  # error of the camera position drawn once, uniformly within +-calibration_error_m per axis.
+  vision:
+    update_cycles: 3         # one vision update every 3 cycles (60 ms)
+    latency_cycles: 1        # a vision update describes the world one cycle earlier
+    field_of_view_deg: 120
+    distance_sigma_percent: 0.0965
+    horizontal_sigma_deg: 0.1225
+    vertical_sigma_deg: 0.1480
+    calibration_error_m: 0.005
+    max_distance_m: 40.0
+
+say_max_chars: 20
