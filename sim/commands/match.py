@@ -1,0 +1,59 @@
+"""`match`: two teams on a pitch, headless by default (also what `run_agent.py` alone runs)."""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from sim.commands import CommandError
+from sim.commands.common import add_common, positive_float, positive_int, write_json
+from sim.match import MATCH_CONFIG, SIM_CONFIG, MatchSettings, play
+
+
+def add_parser(subparsers) -> argparse.ArgumentParser:
+    parser = subparsers.add_parser("match", help="play a match (the default command)",
+                                   description=__doc__)
+    add_options(parser)
+    return parser
+
+
+def add_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--field", default=None, help="field preset in configs/field/ "
+                        "(spl, sim3d) or a YAML file; default from configs/match.yaml")
+    parser.add_argument("--team-size", type=positive_int, default=None,
+                        help="players per team (default from configs/match.yaml)")
+    parser.add_argument("--duration", type=positive_float, default=None,
+                        help="game time to play, seconds (default from configs/match.yaml)")
+    parser.add_argument("--record", type=Path, metavar="FILE",
+                        help="write a video (.mp4 or .gif) rendered headless")
+    parser.add_argument("--sim-config", type=Path, default=SIM_CONFIG, metavar="FILE",
+                        help="physics and sensor settings (default configs/sim.yaml)")
+    parser.add_argument("--match-config", type=Path, default=MATCH_CONFIG, metavar="FILE",
+                        help="match settings (default configs/match.yaml)")
+    add_common(parser)
+
+
+def run(args: argparse.Namespace) -> int:
+    from configs import load, preset_path
+    from configs.schema import MatchSpec, SimSpec
+
+    defaults = load(MatchSpec, args.match_config)
+    load(SimSpec, args.sim_config)
+    preset_path("field", args.field or defaults.field)
+    settings = MatchSettings(
+        field=args.field or defaults.field, team_size=args.team_size or defaults.team_size,
+        duration_s=args.duration or defaults.duration_s, seed=args.seed, gui=args.gui,
+        record=args.record, sim_config=args.sim_config, match_config=args.match_config)
+    if settings.record is not None and settings.record.suffix.lower() not in (".mp4", ".gif"):
+        raise CommandError(f"--record: expected a .mp4 or .gif file, got {settings.record}")
+    print(f"match: {settings.team_size} vs {settings.team_size} on '{settings.field}', "
+          f"{settings.duration_s:g} s, seed {settings.seed}")
+    try:
+        result = play(settings)
+    except ValueError as exc:
+        raise CommandError(str(exc)) from None
+    s = result["summary"]
+    print(f"final score {s['score']['left']}-{s['score']['right']}  goals {s['goals']}  "
+          f"falls {s['falls']}  max torso tilt {s['max_torso_tilt_deg']:.2f} deg  "
+          f"errors {s['errors']}  rtf {s['rtf']:.2f}")
+    write_json(args.json, result)
+    return 0

@@ -1,0 +1,166 @@
+"""Run agents in the PyBullet world: every 20 ms each agent gets a Perception and returns an Action.
+
+The simulation owns the world, the referee and each player's sensors; agents are plain objects
+with a ``step(perception) -> Action`` method and never see the simulator. An exception inside one
+agent is logged and that player's last joint targets are held; the game goes on.
+"""
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from agent.interface import Action, GameState, Perception
+from configs.schema import FieldSpec, RobotBody, SimSpec
+from sim.perception import Sensors, Snapshot
+from sim.referee import Referee
+from sim.robot import SimRobot
+from sim.world import SimWorld
+
+log = logging.getLogger(__name__)
+
+
+class AgentLike(Protocol):
+    def step(self, perception: Perception) -> Action: ...
+
+
+@dataclass
+class Player:
+    robot: SimRobot
+    agent: AgentLike | None
+    sensors: Sensors
+    side: str
+    falls: int = 0
+    fallen: bool = False
+    max_tilt_rad: float = 0.0
+    errors: int = 0
+    inbox: list[tuple[int, str]] = field(default_factory=list)
+
+    @property
+    def team(self) -> str:
+        return self.robot.team
+
+    @property
+    def number(self) -> int:
+        return self.robot.number
+
+
+@dataclass
+class Event:
+    time_s: float
+    kind: str
+    text: str
+
+    def as_dict(self) -> dict:
+        return {"time_s": round(self.time_s, 3), "kind": self.kind, "text": self.text}
+
+
+class Simulation:
+    """The world, the referee and the players, stepped one agent cycle at a time."""
+
+    def __init__(self, field_spec: FieldSpec, sim: SimSpec, body: RobotBody, referee: Referee,
+                 seed: int = 0, gui: bool = False) -> None:
+        self.sim, self.referee = sim, referee
+        self.world = SimWorld(field_spec, sim, body, gui=gui, seed=seed)
+        self.players: list[Player] = []
+        self.events: list[Event] = []
+        self.cycle = 0
+        self.agent_wall_s = 0.0
+        self.physics_wall_s = 0.0
+
+    def add_player(self, team: str, number: int, side: str, pose: tuple[float, float, float],
+                   joint_angles: np.ndarray, agent: AgentLike | None) -> Player:
+        robot = self.world.add_robot(team, number, pose[:2], pose[2], joint_angles)
+        player = Player(robot, agent, Sensors(robot, self.sim, side), side)
+        self.players.append(player)
+        return player
+
+    def log_event(self, kind: str, text: str) -> None:
+        self.events.append(Event(self.world.time_s, kind, text))
+        log.info("%7.2f s  %s", self.world.time_s, text)
+
+    def _game_state(self, player: Player) -> GameState:
+        ref = self.referee
+        own, other = (player.side, "right" if player.side == "left" else "left")
+        return GameState(play_mode=ref.play_mode, game_time_s=ref.game_time_s,
+                         score_own=ref.score[own], score_opponent=ref.score[other],
+                         team=player.team, side=player.side, number=player.number)
+
+    def step(self) -> None:
+        """One agent cycle: sense, think and act for every player, then the physics."""
+        t0 = time.perf_counter()
+        vision_cycle = self.cycle % self.sim.sensors.vision.update_cycles == 0
+        snapshot = (Snapshot.take(self.world.ball_position(), self.world.geometry,
+                                  self.world.robots) if vision_cycle else None)
+        outgoing: list[tuple[Player, str]] = []
+        for player in self.players:
+            if player.agent is None:
+                continue
+            perception = player.sensors.perceive(self.world.time_s, self.cycle,
+                                                 self._game_state(player), snapshot, player.inbox)
+            player.inbox = []
+            action = self._act(player, perception)
+            if action is not None:
+                self._apply(player, action, outgoing)
+        self._deliver(outgoing)
+        t1 = time.perf_counter()
+        self.world.step_cycle()
+        self.cycle += 1
+        goal = self.referee.update(self.sim.physics.cycle_s, self.world.ball_position())
+        if goal is not None:
+            self.log_event("goal", f"GOAL for {goal.scoring_side}: "
+                                   f"{self.referee.score['left']}-{self.referee.score['right']}")
+            self.world.place_ball((0.0, 0.0))
+        self._watch_falls()
+        t2 = time.perf_counter()
+        self.agent_wall_s += t1 - t0
+        self.physics_wall_s += t2 - t1
+
+    def _act(self, player: Player, perception: Perception) -> Action | None:
+        try:
+            return player.agent.step(perception)
+        except Exception:  # one faulty agent must not stop the game
+            player.errors += 1
+            log.exception("agent %s %d raised; holding its last targets", player.team,
+                          player.number)
+            if player.errors == 1:
+                self.log_event("error", f"{player.team} {player.number}: agent raised an exception")
+            return None
+
+    def _apply(self, player: Player, action: Action, outgoing: list) -> None:
+        player.robot.command(action.joint_targets)
+        if action.beam is not None and self.referee.beam_allowed():
+            x, y, theta = action.beam
+            angles, _ = player.robot.joint_state()
+            player.robot.place((x, y), theta, angles)
+        if action.say:
+            outgoing.append((player, action.say[: self.sim.say_max_chars]))
+
+    def _deliver(self, outgoing: list[tuple[Player, str]]) -> None:
+        for speaker, message in outgoing:
+            for listener in self.players:
+                if listener.team == speaker.team and listener is not speaker:
+                    listener.inbox.append((speaker.number, message))
+
+    def _watch_falls(self) -> None:
+        for player in self.players:
+            tilt = player.robot.torso_tilt()
+            player.max_tilt_rad = max(player.max_tilt_rad, tilt)
+            fallen = player.robot.is_fallen()
+            if fallen and not player.fallen:
+                player.falls += 1
+                self.log_event("fall", f"{player.team} {player.number} fell")
+            player.fallen = fallen
+
+    def run(self, duration_s: float, on_cycle=None) -> None:
+        cycles = int(round(duration_s / self.sim.physics.cycle_s))
+        for _ in range(cycles):
+            self.step()
+            if on_cycle is not None:
+                on_cycle(self)
+
+    def close(self) -> None:
+        self.world.close()
