@@ -145,6 +145,7 @@ class PhysicsSpec(Strict):
     time_step_s: float = Field(gt=0)
     steps_per_cycle: int = Field(ge=1)
     solver_iterations: int = Field(ge=1)
+    contact_erp: float = Field(gt=0, le=1)
     gravity: float
 
     @property
@@ -153,8 +154,7 @@ class PhysicsSpec(Strict):
 
 
 class MotorSpec(Strict):
-    position_gain: float = Field(gt=0)
-    velocity_gain: float = Field(ge=0)
+    position_gain_per_s: float = Field(gt=0, description="commanded speed per rad of error")
 
 
 class SurfaceSpec(Strict):

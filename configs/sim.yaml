@@ -3,13 +3,17 @@ physics:
   time_step_s: 0.005       # 4 steps per 20 ms agent cycle
   steps_per_cycle: 4
   solver_iterations: 30
+  # How much of a contact's penetration the solver removes per step. PyBullet's default (0.2)
+  # leaves a standing NAO chattering on its sole boxes (gyro noise of 0.07 rad/s on average);
+  # 0.8 lets it stand still (0.0004 rad/s) at no extra cost.
+  contact_erp: 0.8
   gravity: -9.81
 
 # Every joint tracks its position target with its own torque limit (max_torque) and speed
-# limit (max_velocity) from configs/robot/nao_h25_v50.yaml; these are PyBullet's motor gains.
+# limit (max_velocity) from configs/robot/nao_h25_v50.yaml: each physics step its motor is
+# asked for a speed of position_gain_per_s times the position error, clamped to the limit.
 motors:
-  position_gain: 0.4
-  velocity_gain: 1.0
+  position_gain_per_s: 150.0
 
 ground: {lateral_friction: 1.0, restitution: 0.0}
 foot: {lateral_friction: 1.0, restitution: 0.0}

@@ -1,8 +1,7 @@
 """One simulated NAO in PyBullet: its body, motors, proprioceptive sensors and ground truth.
 
 Motors: every joint tracks a position target with the torque limit of its motor (the URDF's
-effort) and its speed limit, enforced by moving the motor's set point toward the commanded
-target at most `max_velocity * dt` per physics step. Sensors follow the interface of
+effort) and its speed limit (the URDF's velocity): see :meth:`SimRobot.apply_motors`. Sensors follow the interface of
 `agent.interface`: joint angles and rates, torso gyroscope and accelerometer, and the contact
 force under each sole. Ground truth (`torso_pose`, `link_position`, ...) is for `sim/` only.
 """
@@ -50,11 +49,10 @@ class SimRobot:
         self.id = pb.loadURDF(str(URDF_PATH), flags=pb.URDF_USE_INERTIA_FROM_FILE,
                               physicsClientId=client)
         self._index_joints_and_links()
-        self._dt = sim.physics.time_step_s
-        self._set_point = np.array(joint_angles, dtype=float)
-        self._target = self._set_point.copy()
+        self._target = np.array(joint_angles, dtype=float)
+        self._gain = sim.motors.position_gain_per_s
         self._max_torque = np.array([self._limits[n][2] for n in JOINT_NAMES])
-        self._max_step = np.array([self._limits[n][3] for n in JOINT_NAMES]) * self._dt
+        self._max_speed = np.array([self._limits[n][3] for n in JOINT_NAMES])
         self._lower = np.array([self._limits[n][0] for n in JOINT_NAMES])
         self._upper = np.array([self._limits[n][1] for n in JOINT_NAMES])
         # PyBullet's base frame is the torso's inertial frame (at its CoM, along its principal
@@ -117,8 +115,7 @@ class SimRobot:
         lowest = min(self.link_pose(l).position[2] for l in SOLE_LINKS.values())
         self._reset_torso(np.array([position_xy[0], position_xy[1], 1.0 - lowest + 1e-4]),
                           orientation)
-        self._set_point = np.array(joint_angles, dtype=float)
-        self._target = self._set_point.copy()
+        self._target = np.array(joint_angles, dtype=float)
         self._prev_velocity = np.zeros(3)
 
     def _reset_torso(self, torso_position: np.ndarray, orientation) -> None:
@@ -137,14 +134,15 @@ class SimRobot:
         self._target = np.clip(joint_targets, self._lower, self._upper)
 
     def apply_motors(self) -> None:
-        """Advance the set points by one physics step (speed limit) and drive the motors."""
-        self._set_point += np.clip(self._target - self._set_point, -self._max_step, self._max_step)
+        """Drive every motor toward its target for one physics step: a velocity command
+        proportional to the position error, clamped to the joint's speed limit, applied with at
+        most the motor's torque (as SimSpark's hinge motors are driven)."""
+        states = pb.getJointStates(self.id, self._joint_ids, physicsClientId=self.client)
+        angles = np.fromiter((s[0] for s in states), float, len(states))
+        velocity = np.clip(self._gain * (self._target - angles), -self._max_speed, self._max_speed)
         pb.setJointMotorControlArray(
-            self.id, self._joint_ids, pb.POSITION_CONTROL, targetPositions=self._set_point.tolist(),
-            forces=self._max_torque.tolist(),
-            positionGains=[self.sim.motors.position_gain] * len(JOINT_NAMES),
-            velocityGains=[self.sim.motors.velocity_gain] * len(JOINT_NAMES),
-            physicsClientId=self.client)
+            self.id, self._joint_ids, pb.VELOCITY_CONTROL, targetVelocities=velocity.tolist(),
+            forces=self._max_torque.tolist(), physicsClientId=self.client)
 
     # --- ground truth (sim/ only) ---------------------------------------------------------
 

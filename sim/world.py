@@ -37,6 +37,7 @@ class SimWorld:
         pb.setGravity(0, 0, sim.physics.gravity, physicsClientId=c)
         pb.setPhysicsEngineParameter(fixedTimeStep=sim.physics.time_step_s,
                                      numSolverIterations=sim.physics.solver_iterations,
+                                     contactERP=sim.physics.contact_erp,
                                      physicsClientId=c)
         if gui:
             pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 0, physicsClientId=c)

@@ -1,0 +1,50 @@
+"""Shared fixtures: the shipped configs and a fresh PyBullet world per test."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from agent.interface import JOINT_NAMES
+from configs import CONFIG_DIR, load, preset_path
+from configs.schema import AgentSpec, FieldSpec, SimSpec, StandSpec
+
+
+@pytest.fixture(scope="session")
+def sim_spec() -> SimSpec:
+    return load(SimSpec, CONFIG_DIR / "sim.yaml")
+
+
+@pytest.fixture(scope="session")
+def quiet_sim_spec(sim_spec) -> SimSpec:
+    """The simulation settings with every noise source off."""
+    return sim_spec.model_copy(update={"sensors": sim_spec.sensors.model_copy(update={"enabled": False})})
+
+
+@pytest.fixture(scope="session")
+def spl_field() -> FieldSpec:
+    return load(FieldSpec, preset_path("field", "spl"))
+
+
+@pytest.fixture(scope="session")
+def stand_spec() -> StandSpec:
+    return load(StandSpec, CONFIG_DIR / "stand.yaml")
+
+
+@pytest.fixture(scope="session")
+def agent_spec() -> AgentSpec:
+    return load(AgentSpec, CONFIG_DIR / "agent.yaml")
+
+
+@pytest.fixture(scope="session")
+def stand_angles(stand_spec) -> np.ndarray:
+    return np.radians([stand_spec.posture_deg[n] for n in JOINT_NAMES])
+
+
+@pytest.fixture
+def world(spl_field, sim_spec):
+    from sim.nao_urdf import load_body
+    from sim.world import SimWorld
+
+    w = SimWorld(spl_field, sim_spec, load_body(), seed=0)
+    yield w
+    w.close()

@@ -1,0 +1,69 @@
+"""Configs: every shipped file validates; bad files fail with the file, the key and the reason."""
+from __future__ import annotations
+
+import pytest
+
+from configs import CONFIG_DIR, ConfigError, load, preset_path
+from configs.schema import (AgentSpec, FieldSpec, MatchSpec, RobotBody, RobotFigures, SimSpec,
+                            StandSpec)
+
+SHIPPED = [
+    (SimSpec, "sim.yaml"), (MatchSpec, "match.yaml"), (StandSpec, "stand.yaml"),
+    (AgentSpec, "agent.yaml"), (RobotFigures, "robot/nao_h25_v50.yaml"),
+    (RobotBody, "robot/nao_body.yaml"), (FieldSpec, "field/spl.yaml"),
+    (FieldSpec, "field/sim3d.yaml"),
+]
+
+
+@pytest.mark.parametrize("model, name", SHIPPED)
+def test_shipped_configs_validate(model, name):
+    load(model, CONFIG_DIR / name)
+
+
+def test_field_presets_have_league_dimensions():
+    spl = load(FieldSpec, preset_path("field", "spl"))
+    sim3d = load(FieldSpec, preset_path("field", "sim3d"))
+    assert (spl.length, spl.width, spl.goal.width) == (9.0, 6.0, 1.5)
+    assert (sim3d.length, sim3d.width, sim3d.goal.width, sim3d.goal.height) == (30.0, 20.0, 2.1, 0.8)
+
+
+def _write(tmp_path, text):
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    return path
+
+
+def test_unknown_key_is_named(tmp_path):
+    text = (CONFIG_DIR / "field/spl.yaml").read_text().replace("line_width", "line_widht")
+    with pytest.raises(ConfigError, match=r"bad\.yaml: key 'line_widht': unknown key"):
+        load(FieldSpec, _write(tmp_path, text))
+
+
+def test_nested_wrong_type_is_named(tmp_path):
+    text = (CONFIG_DIR / "field/spl.yaml").read_text().replace("width: 1.5", "width: wide")
+    with pytest.raises(ConfigError, match=r"key 'goal\.width': .*number.*'wide'"):
+        load(FieldSpec, _write(tmp_path, text))
+
+
+def test_out_of_range_value_is_named(tmp_path):
+    text = (CONFIG_DIR / "sim.yaml").read_text().replace("steps_per_cycle: 4", "steps_per_cycle: 0")
+    with pytest.raises(ConfigError, match=r"key 'physics\.steps_per_cycle'.*greater than or equal to 1"):
+        load(SimSpec, _write(tmp_path, text))
+
+
+def test_malformed_yaml_and_missing_file(tmp_path):
+    with pytest.raises(ConfigError, match="malformed YAML at line"):
+        load(FieldSpec, _write(tmp_path, "name: spl\nlength: [9.0\n"))
+    with pytest.raises(ConfigError, match="no such config file"):
+        load(FieldSpec, tmp_path / "absent.yaml")
+
+
+def test_stand_posture_must_name_every_joint(tmp_path):
+    text = (CONFIG_DIR / "stand.yaml").read_text().replace("HeadYaw: 0.0", "HeadYawn: 0.0")
+    with pytest.raises(ConfigError, match="unknown joint names .*HeadYawn"):
+        load(StandSpec, _write(tmp_path, text))
+
+
+def test_unknown_preset_lists_the_known_ones():
+    with pytest.raises(ConfigError, match=r"unknown field preset 'moon' \(expected one of: sim3d, spl\)"):
+        preset_path("field", "moon")

@@ -1,0 +1,103 @@
+"""The PyBullet world: motors within their limits, the ball, the goals, the sensors, Stand."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from agent.interface import JOINT_INDEX, JOINT_NAMES
+from behaviors.motion.robot_model import RobotModel
+
+
+def test_cycle_is_divided_into_fixed_physics_steps(sim_spec, world):
+    assert sim_spec.physics.cycle_s == pytest.approx(0.020)
+    world.step_cycle()
+    assert world.time_s == pytest.approx(0.020)
+
+
+def test_joints_respect_their_speed_limit(world, stand_angles):
+    robot = world.add_robot("blue", 1, (0.0, 0.0), 0.0, stand_angles)
+    limits = RobotModel().max_velocity
+    targets = stand_angles.copy()
+    i = JOINT_INDEX["LShoulderPitch"]
+    targets[i] = -1.5  # a 2.9 rad swing of the arm
+    robot.command(targets)
+    peak = 0.0
+    for _ in range(40):
+        world.step_cycle()
+        _, rates = robot.joint_state()
+        peak = max(peak, abs(rates[i]))
+    angles, _ = robot.joint_state()
+    assert angles[i] == pytest.approx(-1.5, abs=0.05)
+    assert peak <= limits[i] * 1.05
+    assert peak > 0.5 * limits[i]
+
+
+def test_targets_are_clipped_to_joint_limits(world, stand_angles):
+    robot = world.add_robot("blue", 1, (0.0, 0.0), 0.0, stand_angles)
+    targets = stand_angles.copy()
+    targets[JOINT_INDEX["HeadYaw"]] = 10.0
+    robot.command(targets)
+    for _ in range(60):
+        world.step_cycle()
+    angles, _ = robot.joint_state()
+    assert angles[JOINT_INDEX["HeadYaw"]] <= RobotModel().upper[JOINT_INDEX["HeadYaw"]] + 0.01
+
+
+def test_rolling_ball_slows_down_and_stops(world):
+    world.place_ball((-3.0, 0.0), (2.0, 0.0))
+    speeds = []
+    for _ in range(600):
+        world.step_cycle()
+        speeds.append(np.linalg.norm(world.ball_velocity()[:2]))
+    travelled = world.ball_position()[0] + 3.0
+    assert speeds[0] > 1.5 and speeds[-1] < 0.01
+    assert np.all(np.diff(speeds) <= 1e-3)  # never speeds up on flat ground
+    assert 1.0 < travelled < 6.0
+    assert world.ball_position()[2] == pytest.approx(0.042, abs=1e-3)
+
+
+def test_ball_bounces_off_a_goal_post(world):
+    post_y = world.field.goal.width / 2 + world.field.goal.post_radius
+    world.place_ball((4.0, post_y), (3.0, 0.0))
+    for _ in range(60):
+        world.step_cycle()
+    assert world.ball_velocity()[0] < -0.2  # came back
+    assert world.ball_position()[0] < 4.5
+
+
+def test_standing_robot_sensors(world, stand_angles):
+    robot = world.add_robot("blue", 1, (0.0, 0.0), 0.0, stand_angles)
+    robot.command(stand_angles)
+    for _ in range(50):
+        world.step_cycle()
+    gyro, accel = robot.imu(0.02)
+    assert np.linalg.norm(gyro) < 0.05
+    assert accel == pytest.approx([0.0, 0.0, 9.81], abs=0.3)
+    feet = robot.foot_forces()
+    total = feet["left"].force_n[2] + feet["right"].force_n[2]
+    assert total == pytest.approx(RobotModel().total_mass * 9.81, rel=0.03)
+    assert feet["left"].force_n[2] > 15 and feet["right"].force_n[2] > 15
+
+
+@pytest.mark.slow
+def test_stand_holds_for_60_seconds_from_straight_legs(world, agent_spec, stand_spec, sim_spec):
+    """The issue's bar: 60 s, no fall, torso tilt at most 3 degrees, reached from another pose."""
+    from agent.agent import Agent, AgentConfig
+    from sim.referee import Referee
+    from sim.simulation import Simulation
+    from sim.nao_urdf import load_body
+
+    simulation = Simulation(world.field, sim_spec, load_body(),
+                            Referee(world.field, 0.042, 100.0), seed=3)
+    agent = Agent(AgentConfig(agent_spec, stand_spec, sim_spec.physics.cycle_s))
+    player = simulation.add_player("blue", 1, "left", (-1.0, 0.0, 0.0),
+                                   np.zeros(len(JOINT_NAMES)), agent)
+    simulation.run(60.0)
+    assert player.falls == 0
+    assert math.degrees(player.max_tilt_rad) <= 3.0
+    assert agent.behaviors.current.done()
+    angles, _ = player.robot.joint_state()
+    assert np.degrees(np.abs(angles - agent.behaviors.current.posture)).max() < 2.0
+    simulation.close()
