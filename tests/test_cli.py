@@ -1,0 +1,60 @@
+"""run_agent.py: the default match, JSON output, and one-line errors with exit status 2."""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def run(*args, timeout=120):
+    return subprocess.run([sys.executable, "run_agent.py", *args], cwd=ROOT, capture_output=True,
+                          text=True, timeout=timeout)
+
+
+def test_short_match_writes_its_summary(tmp_path):
+    out = tmp_path / "match.json"
+    result = run("--duration", "1", "--team-size", "2", "--seed", "3", "--json", str(out))
+    assert result.returncode == 0, result.stderr
+    assert "final score 0-0" in result.stdout
+    summary = json.loads(out.read_text())["summary"]
+    for key in ("duration_s", "rtf", "falls", "score", "max_torso_tilt_deg", "errors"):
+        assert key in summary
+    assert summary["duration_s"] == pytest.approx(1.0)
+    assert summary["falls"] == 0 and summary["team_size"] == 2
+
+
+def test_match_records_a_gif(tmp_path):
+    video = tmp_path / "m.gif"
+    result = run("match", "--duration", "0.4", "--team-size", "1", "--record", str(video))
+    assert result.returncode == 0, result.stderr
+    assert video.stat().st_size > 1000
+
+
+@pytest.mark.parametrize("args, message", [
+    (("--team-size", "abc"), "--team-size: expected a whole number, got 'abc'"),
+    (("match", "--field", "moon"), "unknown field preset 'moon'"),
+    (("match", "--duration", "nan"), "--duration: expected a positive finite number"),
+    (("match", "--record", "out.avi", "--duration", "1"), "--record: expected a .mp4 or .gif"),
+    (("bench", "nothing"), "invalid choice: 'nothing'"),
+])
+def test_bad_input_is_one_line_and_exit_2(args, message):
+    result = run(*args)
+    assert result.returncode == 2
+    assert message in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1, result.stderr
+    assert "Traceback" not in result.stderr
+
+
+def test_mistyped_config_key_is_named(tmp_path):
+    config = tmp_path / "match.yaml"
+    text = (ROOT / "configs" / "match.yaml").read_text().replace("team_size:", "team_sise:")
+    config.write_text(text)
+    result = run("match", "--match-config", str(config), "--duration", "1")
+    assert result.returncode == 2
+    assert result.stderr.strip() == (f"run_agent.py: error: {config}: key 'team_sise': unknown key "
+                                     "(and 1 more problem)")
