@@ -11,10 +11,8 @@ from __future__ import annotations
 import argparse
 import importlib
 import logging
+import pkgutil
 import sys
-
-COMMANDS = ("match", "ik")
-BENCHMARKS = ("speed", "ik")
 
 
 class OneLineErrorParser(argparse.ArgumentParser):
@@ -24,13 +22,13 @@ class OneLineErrorParser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
-def _load(package: str, name: str):
-    try:
-        return importlib.import_module(f"{package}.{name}")
-    except ModuleNotFoundError as exc:
-        if exc.name == f"{package}.{name}":
-            return None
-        raise
+def _subcommand_modules(package: str):
+    """Every module of `package` that declares a subcommand (has add_parser and run)."""
+    root = importlib.import_module(package)
+    for info in sorted(pkgutil.iter_modules(root.__path__), key=lambda m: m.name):
+        module = importlib.import_module(f"{package}.{info.name}")
+        if hasattr(module, "add_parser") and hasattr(module, "run"):
+            yield module
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -38,17 +36,13 @@ def build_parser() -> argparse.ArgumentParser:
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("-v", "--verbose", action="store_true", help="log debug details")
     subparsers = parser.add_subparsers(dest="command", parser_class=OneLineErrorParser)
-    for name in COMMANDS:
-        module = _load("sim.commands", name)
-        if module is not None:
-            module.add_parser(subparsers).set_defaults(handler=module.run)
+    for module in _subcommand_modules("sim.commands"):
+        module.add_parser(subparsers).set_defaults(handler=module.run)
     bench = subparsers.add_parser("bench", help="benchmarks (each prints a table, --json writes it)")
     bench_sub = bench.add_subparsers(dest="benchmark", required=True,
                                      parser_class=OneLineErrorParser)
-    for name in BENCHMARKS:
-        module = _load("sim.benchmarks", name)
-        if module is not None:
-            module.add_parser(bench_sub).set_defaults(handler=module.run)
+    for module in _subcommand_modules("sim.benchmarks"):
+        module.add_parser(bench_sub).set_defaults(handler=module.run)
     return parser
 
 

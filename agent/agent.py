@@ -1,15 +1,18 @@
 """The agent: one method per 20 ms cycle, a Perception in and an Action out.
 
-sense -> world model -> decide -> act. This foundation's decision is to stand; the decision
-layer of the match issue replaces `decide`.
+sense -> world model -> decide -> act. A :class:`Decision` chooses, every cycle, which behavior
+of the library runs (and with which arguments); the behavior manager switches at safe moments.
+The default decision stands; benchmarks plug in their own, and the match's decision layer is
+one more Decision.
 """
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from typing import Callable, Protocol
 
 from agent.interface import Action, Perception
-from behaviors.base import BehaviorManager
+from behaviors.base import Behavior, BehaviorManager
 from behaviors.motion.robot_model import RobotModel
 from behaviors.stand import Stand
 from configs.schema import AgentSpec, StandSpec
@@ -38,26 +41,45 @@ class AgentConfig:
     cycle_s: float
 
 
-class Agent:
-    """One player. Holds its own robot model, world model and behaviors."""
+class Decision(Protocol):
+    """Chooses the behavior for this cycle: calls ``behaviors.request(name, **arguments)``."""
 
-    def __init__(self, config: AgentConfig, robot_model: RobotModel | None = None) -> None:
+    def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None: ...
+
+
+class StandStill:
+    """The simplest decision: stand."""
+
+    def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None:
+        behaviors.request("stand")
+
+
+BehaviorFactory = Callable[[AgentConfig, RobotModel], dict[str, Behavior]]
+
+
+def default_behaviors(config: AgentConfig, robot_model: RobotModel) -> dict[str, Behavior]:
+    """The behavior library every agent carries."""
+    return {"stand": Stand(config.stand, robot_model.max_velocity)}
+
+
+class Agent:
+    """One player: its own robot model, world model, behavior library and decision."""
+
+    def __init__(self, config: AgentConfig, decision: Decision | None = None,
+                 behaviors: BehaviorFactory = default_behaviors,
+                 robot_model: RobotModel | None = None) -> None:
         self.robot_model = robot_model or RobotModel()
         self.world = WorldModel(config.agent, config.cycle_s)
-        self.behaviors = BehaviorManager(
-            {"stand": Stand(config.stand, self.robot_model.max_velocity)}, initial="stand")
+        self.behaviors = BehaviorManager(behaviors(config, self.robot_model), initial="stand")
+        self.decision = decision or StandStill()
         self.times = StageTimes()
         self.pending_say: str | None = None
-
-    def decide(self) -> None:
-        """Choose the behavior for this cycle (foundation: always stand)."""
-        self.behaviors.request("stand")
 
     def step(self, perception: Perception) -> Action:
         t0 = time.perf_counter()
         self.world.update(perception)
         t1 = time.perf_counter()
-        self.decide()
+        self.decision.decide(self.world, self.behaviors)
         t2 = time.perf_counter()
         targets = self.behaviors.step(self.world)
         action = Action(joint_targets=targets, say=self.pending_say)

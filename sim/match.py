@@ -15,7 +15,6 @@ import numpy as np
 
 from agent.agent import Agent, AgentConfig
 from agent.interface import JOINT_NAMES
-from behaviors.motion.robot_model import RobotModel
 from configs import CONFIG_DIR, load, preset_path
 from configs.schema import AgentSpec, FieldSpec, MatchSpec, SimSpec, StandSpec
 from sim.nao_urdf import load_body
@@ -68,11 +67,10 @@ def build(settings: MatchSettings) -> tuple[Simulation, MatchSpec]:
     referee = Referee(field, sim_spec.ball.radius, settings.duration_s)
     simulation = Simulation(field, sim_spec, load_body(), referee, seed=settings.seed,
                             gui=settings.gui)
-    robot_model = RobotModel()
     start_angles = np.zeros(len(JOINT_NAMES))  # straight legs: Stand must bend them smoothly
     for team, side in zip(match_spec.teams, ("left", "right")):
         for slot in range(settings.team_size):
-            agent = Agent(agent_config, robot_model=None) if settings.with_agents else None
+            agent = Agent(agent_config) if settings.with_agents else None
             simulation.add_player(team, slot + 1, side,
                                   formation_pose(match_spec, field, slot, side),
                                   start_angles, agent)
@@ -80,7 +78,6 @@ def build(settings: MatchSettings) -> tuple[Simulation, MatchSpec]:
         for player in simulation.players:
             player.robot.command(np.radians(
                 [agent_config.stand.posture_deg[n] for n in JOINT_NAMES]))
-    del robot_model
     simulation.world.place_ball((0.0, 0.0))
     return simulation, match_spec
 
