@@ -19,11 +19,11 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from configs import CONFIG_DIR, load
+from configs import CONFIG_DIR
+from configs.robot_geometry import (BODY_PATH, FIGURES_PATH, SOLE_FRAMES, load_body,
+                                    load_figures, sole_box)
 from configs.schema import FrameSpec, RobotBody, RobotFigures, ShapeSpec
 
-FIGURES_PATH = CONFIG_DIR / "robot" / "nao_h25_v50.yaml"
-BODY_PATH = CONFIG_DIR / "robot" / "nao_body.yaml"
 URDF_PATH = CONFIG_DIR / "robot" / "nao.urdf"
 
 FRAME_LINK_MASS_KG = 1e-6
@@ -35,8 +35,6 @@ EXPORTED_FRAMES = (
     "ImuTorsoAccelerometer_frame", "ImuTorsoGyrometer_frame",
 )
 
-SOLE_FRAMES = {"l_ankle": "l_sole", "r_ankle": "r_sole"}
-FOOT_SENSOR_PREFIX = {"l_ankle": "L", "r_ankle": "R"}
 
 
 def _f(x: float) -> str:
@@ -45,25 +43,6 @@ def _f(x: float) -> str:
 
 def _vec(v) -> str:
     return " ".join(_f(x) for x in v)
-
-
-def sole_box(figures: RobotFigures, body: RobotBody, ankle_link: str) -> ShapeSpec:
-    """The sole collision box of a foot, in its ankle frame: front face at the bumpers, the same
-    margin behind the rear force sensors, `side_margin` beyond the sensors at each side."""
-    prefix = FOOT_SENSOR_PREFIX[ankle_link]
-    fsr = [f.xyz for name, f in figures.frames.items() if name.startswith(prefix + "Fsr")]
-    bumpers = [f.xyz for name, f in figures.frames.items() if name.startswith(prefix + "FootBumper")]
-    front = max(b[0] for b in bumpers)
-    margin_x = front - max(p[0] for p in fsr)
-    back = min(p[0] for p in fsr) - margin_x
-    left = max(p[1] for p in fsr) + body.sole.side_margin
-    right = min(p[1] for p in fsr) - body.sole.side_margin
-    bottom = figures.frames[SOLE_FRAMES[ankle_link]].xyz[2]
-    t = body.sole.thickness
-    return ShapeSpec(
-        box={"size": (front - back, left - right, t)},
-        xyz=((front + back) / 2, (left + right) / 2, bottom + t / 2),
-    )
 
 
 def _geometry(shape: ShapeSpec) -> str:
@@ -165,14 +144,6 @@ def build_urdf(figures: RobotFigures, body: RobotBody, team_colour: str = "blue"
         lines += _frame_link_xml(name, frame)
     lines.append("</robot>")
     return "\n".join(lines) + "\n"
-
-
-def load_figures() -> RobotFigures:
-    return load(RobotFigures, FIGURES_PATH)
-
-
-def load_body() -> RobotBody:
-    return load(RobotBody, BODY_PATH)
 
 
 def main(argv: list[str] | None = None) -> int:

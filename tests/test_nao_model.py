@@ -9,7 +9,8 @@ import pytest
 
 from agent.interface import JOINT_NAMES
 from behaviors.motion.robot_model import RobotModel
-from sim.nao_urdf import URDF_PATH, build_urdf, load_body, load_figures, sole_box
+from configs.robot_geometry import sole_box
+from sim.nao_urdf import URDF_PATH, build_urdf, load_body, load_figures
 
 
 @pytest.fixture(scope="module")
