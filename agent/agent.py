@@ -13,10 +13,17 @@ from typing import Callable, Protocol
 
 from agent.interface import Action, Perception
 from behaviors.base import Behavior, BehaviorManager
+from behaviors.head_control import HeadControl
+from behaviors.kick.body import KickBody
+from behaviors.kick.omni_kick import OmniKick
 from behaviors.motion.robot_model import RobotModel
 from behaviors.stand import Stand
+from configs import CONFIG_DIR, load
+from configs.kick_schema import KickSpec
 from configs.schema import AgentSpec, StandSpec
 from world_model.world_model import WorldModel
+
+KICK_CONFIG = CONFIG_DIR / "kick.yaml"
 
 
 @dataclass
@@ -39,6 +46,12 @@ class AgentConfig:
     agent: AgentSpec
     stand: StandSpec
     cycle_s: float
+    kick: KickSpec | None = None  # default: configs/kick.yaml
+
+    def kick_spec(self) -> KickSpec:
+        if self.kick is None:
+            self.kick = load(KickSpec, KICK_CONFIG)
+        return self.kick
 
 
 class Decision(Protocol):
@@ -54,12 +67,17 @@ class StandStill:
         behaviors.request("stand")
 
 
-BehaviorFactory = Callable[[AgentConfig, RobotModel], dict[str, Behavior]]
+BehaviorFactory = Callable[[AgentConfig, RobotModel, WorldModel], dict[str, Behavior]]
 
 
-def default_behaviors(config: AgentConfig, robot_model: RobotModel) -> dict[str, Behavior]:
+def default_behaviors(config: AgentConfig, robot_model: RobotModel, world: WorldModel
+                      ) -> dict[str, Behavior]:
     """The behavior library every agent carries."""
-    return {"stand": Stand(config.stand, robot_model.max_velocity)}
+    return {
+        "stand": Stand(config.stand, robot_model.max_velocity),
+        "kick": OmniKick(config.kick_spec(), KickBody(model=robot_model),
+                         world.world_spec.ball.radius),
+    }
 
 
 class Agent:
@@ -69,8 +87,10 @@ class Agent:
                  behaviors: BehaviorFactory = default_behaviors,
                  robot_model: RobotModel | None = None) -> None:
         self.robot_model = robot_model or RobotModel()
-        self.world = WorldModel(config.agent, config.cycle_s)
-        self.behaviors = BehaviorManager(behaviors(config, self.robot_model), initial="stand")
+        self.world = WorldModel(config.agent, config.cycle_s, robot_model=self.robot_model)
+        self.behaviors = BehaviorManager(behaviors(config, self.robot_model, self.world),
+                                         initial="stand")
+        self.head = HeadControl(self.world.world_spec.head)
         self.decision = decision or StandStill()
         self.times = StageTimes()
         self.pending_say: str | None = None
@@ -82,6 +102,8 @@ class Agent:
         self.decision.decide(self.world, self.behaviors)
         t2 = time.perf_counter()
         targets = self.behaviors.step(self.world)
+        if not getattr(self.behaviors.current, "owns_head", False):
+            targets = self.head.apply(targets, self.world)
         action = Action(joint_targets=targets, say=self.pending_say)
         self.pending_say = None
         t3 = time.perf_counter()

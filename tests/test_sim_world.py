@@ -99,5 +99,6 @@ def test_stand_holds_for_60_seconds_from_straight_legs(world, agent_spec, stand_
     assert math.degrees(player.max_tilt_rad) <= 3.0
     assert agent.behaviors.current.done()
     angles, _ = player.robot.joint_state()
-    assert np.degrees(np.abs(angles - agent.behaviors.current.posture)).max() < 2.0
+    body = [i for i, n in enumerate(JOINT_NAMES) if not n.startswith("Head")]  # head control
+    assert np.degrees(np.abs(angles - agent.behaviors.current.posture))[body].max() < 2.0
     simulation.close()

@@ -1,0 +1,40 @@
+"""A decision for kick experiments: stand and look at the ball, then kick once."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from behaviors.base import BehaviorManager
+from world_model.world_model import WorldModel
+
+
+@dataclass
+class KickOnce:
+    """Stand until the ball has been tracked for `settle_s`, then kick toward `direction_deg`
+    (robot frame) with `distance_m` and `foot`; stand again afterwards."""
+
+    direction_deg: float
+    distance_m: float | None = None
+    foot: str = "auto"
+    settle_s: float = 0.6
+    kick_time_s: float | None = None  # when the kick was requested (agent time)
+    _seen_since: float | None = field(default=None, repr=False)
+
+    def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None:
+        if self.kick_time_s is not None:
+            if behaviors.current_name == "kick" and behaviors.current.done():
+                behaviors.request("stand")
+            return
+        if not world.ball.known:
+            self._seen_since = None
+            behaviors.request("stand")
+            return
+        if self._seen_since is None:
+            self._seen_since = world.time_s
+        if world.time_s - self._seen_since < self.settle_s or not behaviors.current.done():
+            behaviors.request("stand")
+            return
+        arguments = {"direction_deg": self.direction_deg, "foot": self.foot}
+        if self.distance_m is not None:
+            arguments["distance_m"] = self.distance_m
+        behaviors.request("kick", **arguments)
+        self.kick_time_s = world.time_s

@@ -1,0 +1,178 @@
+"""Whole-body kinematics of a kick, anchored on the support foot.
+
+Everything is planned in the **support frame** S: the support sole frame (origin on the bottom
+face of the support sole, x toward its toes, z up), which stays still on the ground while the
+robot stands on it. A kick posture is the pelvis pose in S plus the kicking ankle pose in S; the
+leg IK turns both into joint angles with the kicking leg's priority for the shared HipYawPitch
+motor. Two things are then made consistent, iteratively:
+
+* the pelvis yaw: with HipYawPitch imposed by the kicking leg, the support leg cannot keep its
+  foot's yaw, so the pelvis turns about the support foot by the support leg's yaw residual;
+* the balance: the pelvis is shifted until the whole-body centre of mass (Pinocchio) projects
+  onto the target point of the support sole.
+
+Poses are 4x4 homogeneous matrices (m); angles rad.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from agent.interface import JOINT_INDEX, JOINT_NAMES
+from behaviors.motion.leg_ik import LEG_JOINTS, LegIK, LegsSolution, pose12_from
+from behaviors.motion.robot_model import RobotModel
+from configs.robot_geometry import load_body, load_figures, sole_polygon
+
+SIDES = ("left", "right")
+YAW_STEP = 0.5
+YAW_TOLERANCE_RAD = 1e-3
+COM_TOLERANCE_M = 2e-4
+ANKLE_LINKS = {"left": "l_ankle", "right": "r_ankle"}
+PREFIX = {"left": "L", "right": "R"}
+
+
+def other(side: str) -> str:
+    return "right" if side == "left" else "left"
+
+
+def rot_z(angle: float) -> np.ndarray:
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def transform(rotation: np.ndarray, position) -> np.ndarray:
+    m = np.eye(4)
+    m[:3, :3] = rotation
+    m[:3, 3] = position
+    return m
+
+
+def yaw_of(matrix: np.ndarray) -> float:
+    return float(np.arctan2(matrix[1, 0], matrix[0, 0]))
+
+
+def leg_indices(side: str) -> list[int]:
+    return [JOINT_INDEX[PREFIX[side] + j] for j in LEG_JOINTS]
+
+
+@dataclass
+class Posture:
+    """A solved kick posture: joint angles (24,), the pelvis pose in S and what the IK said."""
+
+    joints: np.ndarray
+    pelvis: np.ndarray  # 4x4, S frame
+    legs: LegsSolution
+    com_xy: np.ndarray  # planned CoM ground projection in S (m)
+
+    @property
+    def reachable(self) -> bool:
+        return self.legs.left.position_reachable and self.legs.right.position_reachable
+
+
+class KickBody:
+    """The robot seen from its support foot: sole geometry, leg IK, mass model."""
+
+    def __init__(self, ik: LegIK | None = None, model: RobotModel | None = None) -> None:
+        self.ik = ik or LegIK()
+        self.model = model or RobotModel()
+        figures, body = load_figures(), load_body()
+        self.sole_height = -figures.frames["l_sole"].xyz[2]  # ankle above its sole (m)
+        self.soles = {side: sole_polygon(figures, body, ANKLE_LINKS[side]) for side in SIDES}
+        self.sole_thickness = body.sole.thickness
+        offset = np.asarray(pin.SE3.Identity().translation)
+        left_hip = next(j for j in figures.joints if j.name == "LHipYawPitch").origin_xyz
+        right_hip = next(j for j in figures.joints if j.name == "RHipYawPitch").origin_xyz
+        offset = 0.5 * (np.asarray(left_hip) + np.asarray(right_hip))
+        self.torso_in_pelvis = transform(np.eye(3), -offset)
+
+    # --- frames ---------------------------------------------------------------------------
+
+    def ankle_in_pelvis(self, side: str, joints: np.ndarray) -> np.ndarray:
+        pose = self.ik.forward(side, [float(joints[i]) for i in leg_indices(side)])
+        m = np.eye(4)
+        m[:3] = np.asarray(pose).reshape(3, 4)
+        return m
+
+    def sole_to_ankle(self) -> np.ndarray:
+        return transform(np.eye(3), [0.0, 0.0, self.sole_height])
+
+    def frames_from_joints(self, support: str, joints: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(pelvis in S, kicking sole in S) for measured joint angles, the support sole on the
+        ground."""
+        support_sole_in_pelvis = self.ankle_in_pelvis(support, joints) @ np.linalg.inv(self.sole_to_ankle())
+        pelvis = np.linalg.inv(support_sole_in_pelvis)
+        kick_sole = pelvis @ self.ankle_in_pelvis(other(support), joints) @ np.linalg.inv(self.sole_to_ankle())
+        return pelvis, kick_sole
+
+    # --- solving --------------------------------------------------------------------------
+
+    def solve(self, support: str, pelvis: np.ndarray, kick_sole: np.ndarray,
+              base_joints: np.ndarray, com_target: np.ndarray | None, com_iterations: int = 3,
+              yaw_iterations: int = 3, anchor: np.ndarray | None = None) -> Posture:
+        """Joint angles for the kicking sole at `kick_sole` (in S) with the pelvis near `pelvis`
+        (in S; its yaw and, when `com_target` is given, its x, y are adjusted as the module
+        docstring says). Arms and head keep `base_joints`.
+
+        With `anchor` (a point of the kicking sole frame, m) it is that point, not the sole's
+        origin, that is put where `kick_sole` puts it: if the IK must tilt the sole, the sole
+        is shifted so that the anchor (the striking point) still follows its path."""
+        kick = other(support)
+        pelvis = pelvis.copy()
+        support_ankle = self.sole_to_ankle()
+        kick_ankle = kick_sole @ self.sole_to_ankle()
+        anchor_target = None if anchor is None else (kick_sole @ np.append(anchor, 1.0))[:3]
+        joints = base_joints.copy()
+        iterations = max(com_iterations if com_target is not None else 1, yaw_iterations)
+        for k in range(iterations):
+            legs = self._solve_legs(support, pelvis, support_ankle, kick_ankle)
+            for side in (support, kick):
+                joints[leg_indices(side)] = getattr(legs, side).angles
+            residual = getattr(legs, support).yaw_error_rad
+            com_xy = self.com_xy(joints, pelvis)
+            com_error = (np.asarray(com_target) - com_xy if com_target is not None
+                         else np.zeros(2))
+            if abs(residual) < YAW_TOLERANCE_RAD and np.linalg.norm(com_error) < COM_TOLERANCE_M:
+                break
+            if k < yaw_iterations:
+                # A pelvis turn changes the support foot's target yaw and, through the kicking
+                # leg's HipYawPitch, its reached yaw by about as much again: half a step lands
+                # on the consistent yaw instead of oscillating around it.
+                pelvis[:3, :3] = pelvis[:3, :3] @ rot_z(-YAW_STEP * residual)
+            if k < com_iterations:
+                pelvis[:2, 3] += com_error
+            if anchor_target is not None:
+                reached = self.reached_sole(getattr(legs, kick), pelvis)
+                kick_ankle[:3, 3] += anchor_target - (reached @ np.append(anchor, 1.0))[:3]
+        return Posture(joints, pelvis, legs, com_xy)
+
+    def _solve_legs(self, support: str, pelvis: np.ndarray, support_ankle: np.ndarray,
+                    kick_ankle: np.ndarray) -> LegsSolution:
+        inverse = np.linalg.inv(pelvis)
+        targets = {support: pose12_from(inverse @ support_ankle),
+                   other(support): pose12_from(inverse @ kick_ankle)}
+        return self.ik.solve_legs(targets["left"], targets["right"], priority=other(support),
+                                  mode="position-first")
+
+    def reached_sole(self, solution, pelvis: np.ndarray) -> np.ndarray:
+        """The sole pose (4x4, S) that a leg solution reaches with the pelvis at `pelvis`."""
+        ankle = np.eye(4)
+        ankle[:3] = np.asarray(solution.reached).reshape(3, 4)
+        return pelvis @ ankle @ np.linalg.inv(self.sole_to_ankle())
+
+    def com_xy(self, joints: np.ndarray, pelvis: np.ndarray) -> np.ndarray:
+        """Ground projection (m, in S) of the CoM for joint angles and a pelvis pose in S."""
+        torso = pelvis @ np.linalg.inv(self.torso_in_pelvis)
+        com = self.model.centre_of_mass(joints, pin.SE3(torso[:3, :3], torso[:3, 3]))
+        return com[:2]
+
+    def measured_com_xy(self, support: str, joints: np.ndarray,
+                        torso_rotation: np.ndarray) -> np.ndarray:
+        """The CoM's ground projection in S from measured joints and the IMU's torso
+        orientation (gravity-aligned), as the Stability module needs it."""
+        from behaviors.motion.stability import com_in_support_frame
+
+        q = self.model.configuration(joints, pin.SE3(torso_rotation, np.zeros(3)))
+        frame = self.model.frame_id("l_sole" if support == "left" else "r_sole")
+        return com_in_support_frame(self.model.model, self.model.data, q, frame)[:2]

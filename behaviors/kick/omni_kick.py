@@ -1,0 +1,301 @@
+"""The omnidirectional kick behavior: plan from the agent's own ball estimate, then run the five
+phases, replanning while the ball moves and aborting safely when it can no longer be reached.
+
+Arguments of :meth:`OmniKick.start`: ``direction_deg`` (the ball's target direction in the
+robot frame, 0 = forward, positive to the left), optionally ``distance_m`` (kick power, see
+`behaviors.kick.power`) and ``foot`` ('auto', 'left' or 'right').
+
+Frames: the ball comes from `world.ball` in the robot frame (ground below the pelvis, x
+forward); planning and execution happen in the support frame S of `behaviors.kick.body`.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from agent.interface import JOINT_INDEX, JOINT_NAMES
+from behaviors.base import Behavior
+from behaviors.kick.body import KickBody, Posture, other, rot_z, transform, yaw_of
+from behaviors.kick.phases import (SINGLE_SUPPORT, Phase, inverse_time_law, next_phase,
+                                   time_law)
+from behaviors.kick.planner import KickPlan, KickPlanner, Refusal
+from behaviors.kick.power import table1_for_distance
+from behaviors.motion.stability import StabilityController, StabilityLimits
+from behaviors.stand import minimum_jerk
+from configs.kick_schema import KickSpec
+
+if TYPE_CHECKING:
+    from world_model.world_model import WorldModel
+
+FOOT_CHOICES = ("auto", "left", "right")
+
+
+def stability_limits(spec: KickSpec) -> StabilityLimits:
+    s = spec.stability
+    return StabilityLimits(s.required_margin_m, s.release_margin_m, math.radians(s.arm_step_deg),
+                           math.radians(s.arm_max_deg), math.radians(s.tilt_step_deg),
+                           math.radians(s.tilt_max_deg), s.release_fraction)
+
+
+@dataclass
+class KickLog:
+    """What the kick did, cycle by cycle, for logs, plots and benchmarks."""
+
+    refused: str | None = None
+    aborted: str | None = None
+    replans: int = 0
+    phases: list[tuple[float, str]] = field(default_factory=list)
+    margins: list[tuple[float, float]] = field(default_factory=list)  # (time s, margin m)
+    planned_strike: list[np.ndarray] = field(default_factory=list)  # S frame, Kick phase
+    plan: KickPlan | None = None
+
+
+class OmniKick(Behavior):
+    """The paper's omnidirectional kick on the support-foot-anchored whole-body kinematics."""
+
+    name = "kick"
+
+    def __init__(self, spec: KickSpec, body: KickBody, ball_radius: float) -> None:
+        self.spec, self.body = spec, body
+        self.planner = KickPlanner(spec, body, ball_radius)
+        self.stability = StabilityController(stability_limits(spec))
+        self.log = KickLog()
+        self.phase = Phase.DONE
+
+    # --- the computational part -----------------------------------------------------------
+
+    def start(self, world: "WorldModel", direction_deg: float = 0.0,
+              distance_m: float | None = None, foot: str = "auto") -> None:
+        if foot not in FOOT_CHOICES:
+            raise ValueError(f"foot must be one of {FOOT_CHOICES}, got {foot!r}")
+        if not math.isfinite(direction_deg):
+            raise ValueError(f"direction_deg must be a finite number, got {direction_deg!r}")
+        self.log = KickLog()
+        self.stability.reset()
+        self.table1 = (self.spec.table1 if distance_m is None else
+                       table1_for_distance(self.spec.table1, self.spec.power, distance_m))
+        self.direction_robot = math.radians(direction_deg)
+        self.start_joints = world.joint_angles.copy()
+        self._time_s = world.time_s
+        refusal = self._ball_refusal(world)
+        if refusal is None:
+            refusal = self._plan_first(world, foot)
+        if refusal is not None:
+            self.log.refused = refusal.reason
+            self.phase = Phase.DONE
+            return
+        self._enter(Phase.LEAN, world.time_s)
+
+    def _ball_refusal(self, world: "WorldModel") -> Refusal | None:
+        ball = world.ball
+        if not ball.known:
+            return Refusal("the ball has not been seen")
+        if ball.speed > self.spec.planning.max_ball_speed_mps:
+            return Refusal(f"the ball rolls too fast ({ball.speed:.2f} m/s)")
+        return None
+
+    def _plan_first(self, world: "WorldModel", foot: str) -> Refusal | None:
+        ball_robot = world.ball.position
+        if foot == "auto":
+            nearer = "right" if ball_robot[1] < 0 else "left"
+            kicking_feet = [nearer, other(nearer)]
+        else:
+            kicking_feet = [foot]
+        reasons = []
+        for kicking in kicking_feet:
+            refusal = self._plan_with_support(world, other(kicking))
+            if refusal is None:
+                return None
+            reasons.append(f"{kicking} foot: {refusal.reason}")
+        return Refusal("; ".join(reasons))
+
+    def _plan_with_support(self, world: "WorldModel", support: str) -> Refusal | None:
+        p = self.spec.planning
+        self.support = support
+        self.pelvis_start, self.home = self.body.frames_from_joints(support, self.start_joints)
+        self.robot_in_s = self._robot_frame_in_s(self.pelvis_start)
+        lean_pelvis = self.pelvis_start.copy()
+        lean_pelvis[2, 3] = self.spec.phases.pelvis_height_m
+        self.com_start = self.body.com_xy(self.start_joints, self.pelvis_start)
+        self.com_target = self.planner.com_target(support)
+        self.lean = self.body.solve(support, lean_pelvis, self.home, self.start_joints,
+                                    self.com_target, p.com_iterations, p.yaw_iterations)
+        plan = self.planner.plan(support, self.lean.pelvis, self.home, self.lean.joints,
+                                 self._ball_in_s(world, self._time_to_contact()),
+                                 self._direction_in_s(), self.table1)
+        if isinstance(plan, Refusal):
+            return plan
+        self.plan = self.log.plan = plan
+        return None
+
+    def _robot_frame_in_s(self, pelvis: np.ndarray) -> np.ndarray:
+        """The robot frame (ground below the pelvis, x along the torso's heading) in S."""
+        return transform(rot_z(yaw_of(pelvis)), [pelvis[0, 3], pelvis[1, 3], 0.0])
+
+    def _direction_in_s(self) -> float:
+        return self.direction_robot + yaw_of(self.robot_in_s)
+
+    def _ball_in_s(self, world: "WorldModel", ahead_s: float) -> np.ndarray:
+        """The ball where it will be in `ahead_s` seconds: the robot-frame estimate, moved to S
+        through the robot frame's current place in S (from the measured joint angles)."""
+        position, _ = world.ball.predicted(ahead_s)
+        pelvis, _ = self.body.frames_from_joints(self.support, world.joint_angles)
+        robot_in_s = self._robot_frame_in_s(pelvis)
+        xy = (robot_in_s @ np.array([position[0], position[1], 0.0, 1.0]))[:2]
+        return np.array([xy[0], xy[1], self.planner.ball_radius])
+
+    def _time_to_contact(self) -> float:
+        """Seconds from now to the planned contact (the phases still to run)."""
+        ph = self.spec.phases
+        contact = self.table1.a / (self.table1.a + self.table1.b)
+        kick = self.table1.duration_s * inverse_time_law(self.spec.time_law, contact)
+        remaining = {Phase.LEAN: ph.lean_s + ph.raise_s, Phase.RAISE: ph.raise_s}
+        elapsed = self._time_s - getattr(self, "_phase_start", self._time_s)
+        return max(0.0, remaining.get(getattr(self, "phase", Phase.LEAN), 0.0) - elapsed) + kick
+
+    # --- the execution part ---------------------------------------------------------------
+
+    def _enter(self, phase: Phase, time_s: float) -> None:
+        self.phase, self._phase_start = phase, time_s
+        self.log.phases.append((time_s, phase.value))
+
+    def _duration(self, phase: Phase) -> float:
+        ph = self.spec.phases
+        return {Phase.LEAN: ph.lean_s, Phase.RAISE: ph.raise_s,
+                Phase.KICK: self.plan.table1.duration_s, Phase.RETURN: ph.return_s,
+                Phase.UNRAISE: ph.unraise_s}.get(phase, 0.0)
+
+    def step(self, world: "WorldModel") -> np.ndarray:
+        self._time_s = world.time_s
+        if self.phase == Phase.DONE:
+            return self.start_joints.copy()
+        s = (world.time_s - self._phase_start) / self._duration(self.phase)
+        if s >= 1.0:
+            self._enter(next_phase(self.phase), world.time_s)
+            if self.phase == Phase.DONE:
+                return self.start_joints.copy()
+            s = 0.0
+        if self.phase in (Phase.LEAN, Phase.RAISE):
+            self._follow_the_ball(world)
+        if self.phase == Phase.DONE:
+            return self.start_joints.copy()
+        posture = self._posture(s)
+        return self._stabilised(posture, world)
+
+    def _posture(self, s: float) -> Posture:
+        """The planned posture at fraction s of the current phase."""
+        p, plan = self.spec.planning, self.plan
+        u = minimum_jerk(s)
+        if self.phase == Phase.LEAN:
+            pelvis = self._blend(self.pelvis_start, self.lean.pelvis, u)
+            target = self.com_start + u * (self.com_target - self.com_start)
+            return self.body.solve(self.support, pelvis, self.home, self.start_joints, target,
+                                   p.com_iterations, p.yaw_iterations)
+        previous = self._last_pelvis if hasattr(self, "_last_pelvis") else self.lean.pelvis
+        if self.phase == Phase.RAISE:
+            sole, anchor = plan.sole_on_raise_curve(time_law("smoothstep", s)), None
+        elif self.phase == Phase.KICK:
+            t = time_law(self.spec.time_law, s)
+            sole, anchor = plan.sole_on_kick_curve(t), plan.strike_offset
+            self.log.planned_strike.append(plan.kick_curve(t))
+        elif self.phase == Phase.RETURN:
+            sole, anchor = plan.sole_on_return_curve(time_law("smoothstep", s)), None
+        else:  # UnRaise: foot down, CoM back between the feet
+            above = plan.sole_on_return_curve(1.0)
+            sole = self._blend(above, self.home, u)
+            pelvis = self._blend(previous, self.pelvis_start, u)
+            target = self.com_target + u * (self.com_start - self.com_target)
+            return self.body.solve(self.support, pelvis, sole, self.start_joints, target,
+                                   p.com_iterations, p.yaw_iterations)
+        posture = self.body.solve(self.support, previous, sole, self.start_joints,
+                                  self.com_target, p.com_iterations, p.yaw_iterations,
+                                  anchor=anchor)
+        self._last_pelvis = posture.pelvis
+        return posture
+
+    @staticmethod
+    def _blend(a: np.ndarray, b: np.ndarray, u: float) -> np.ndarray:
+        """Pose between a and b: positions interpolated, yaw interpolated (rotations about z
+        and the small roll/pitch of the pelvis blended and re-orthonormalised)."""
+        out = np.eye(4)
+        out[:3, 3] = a[:3, 3] + u * (b[:3, 3] - a[:3, 3])
+        rotation = a[:3, :3] + u * (b[:3, :3] - a[:3, :3])
+        q, r = np.linalg.qr(rotation)
+        out[:3, :3] = q @ np.diag(np.sign(np.diag(r)))
+        return out
+
+    def _stabilised(self, posture: Posture, world: "WorldModel") -> np.ndarray:
+        """The paper's Stability module, in single support: open the support-side arm, then
+        tilt the support hip and ankle roll, while the measured CoM is too near the edge."""
+        joints = posture.joints.copy()
+        if self.phase not in SINGLE_SUPPORT:
+            return joints
+        com = self.body.measured_com_xy(self.support, world.joint_angles,
+                                        world.orientation.rotation)
+        polygon = self.body.soles[self.support]
+        toward = 1.0 if polygon[:, 1].mean() > com[1] else -1.0
+        c = self.stability.update(com, polygon, toward)
+        self.log.margins.append((world.time_s, c.margin_m))
+        prefix, outward = ("L", 1.0) if self.support == "left" else ("R", -1.0)
+        joints[JOINT_INDEX[prefix + "ShoulderRoll"]] += outward * c.arm_opening_rad
+        joints[JOINT_INDEX[prefix + "HipRoll"]] += c.tilt_rad
+        joints[JOINT_INDEX[prefix + "AnkleRoll"]] += c.tilt_rad
+        return joints
+
+    # --- replanning -----------------------------------------------------------------------
+
+    def _follow_the_ball(self, world: "WorldModel") -> None:
+        """Replan when the ball's predicted contact position moved; abort if it cannot be
+        reached any more (Lean: straight to UnRaise; Raise: Return first)."""
+        if not world.ball.known:
+            return
+        predicted = self._ball_in_s(world, self._time_to_contact())
+        moved = float(np.linalg.norm(predicted[:2] - self.plan.ball[:2]))
+        if moved < self.spec.planning.replan_threshold_m:
+            return
+        start_sole = self.home if self.phase == Phase.LEAN else self._current_sole()
+        plan = self.planner.plan(self.support, self._last_or_lean_pelvis(), start_sole,
+                                 self.lean.joints, predicted, self._direction_in_s(), self.table1)
+        if isinstance(plan, Refusal):
+            self._abort(f"the ball moved {100 * moved:.0f} cm and is out of reach: {plan.reason}",
+                        world.time_s)
+            return
+        if self.phase == Phase.RAISE:  # carry on from where the foot is, over the new curve
+            self._enter(Phase.RAISE, world.time_s)
+        self.plan = self.log.plan = plan
+        self.log.replans += 1
+
+    def _current_sole(self) -> np.ndarray:
+        s = (self._time_s - self._phase_start) / self._duration(Phase.RAISE)
+        return self.plan.sole_on_raise_curve(time_law("smoothstep", s))
+
+    def _last_or_lean_pelvis(self) -> np.ndarray:
+        return getattr(self, "_last_pelvis", self.lean.pelvis)
+
+    def _abort(self, reason: str, time_s: float) -> None:
+        self.log.aborted = reason
+        if self.phase == Phase.LEAN:
+            self._last_pelvis = self._blend(self.pelvis_start, self.lean.pelvis, minimum_jerk(
+                (time_s - self._phase_start) / self._duration(Phase.LEAN)))
+            self.plan.return_curve = type(self.plan.return_curve)(
+                [self.home[:3, 3]] * 2 + [self.home[:3, 3]] * 2)
+            self._enter(Phase.UNRAISE, time_s)
+        else:
+            sole = self._current_sole()[:3, 3]
+            above = self.home[:3, 3] + [0, 0, self.spec.phases.lift_height_m]
+            self.plan.return_curve = type(self.plan.return_curve)(
+                [sole, sole + [0, 0, 0.02], above + [0, 0, 0.02], above])
+            self.plan.foot_yaw = yaw_of(self.plan.sole_on_raise_curve(
+                time_law("smoothstep", (time_s - self._phase_start) / self._duration(Phase.RAISE))))
+            self._enter(Phase.RETURN, time_s)
+
+    # --- behavior interface ---------------------------------------------------------------
+
+    def done(self) -> bool:
+        return self.phase == Phase.DONE
+
+    def interruptible(self) -> bool:
+        return self.phase == Phase.DONE

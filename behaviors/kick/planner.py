@@ -1,0 +1,284 @@
+"""The kick's computational part: choose the kicking foot and footOrientation, plan the Bézier
+path from the ball position, the target direction and the Table 1 parameters, and check every
+point of it with the IK (paper sections 2.1 and 2.3).
+
+All positions are in the support frame S of `behaviors.kick.body` (m); the direction is the
+angle (rad) of the ball-to-target vector in S. The curve is the path of the **striking point**:
+the centre of the face of the foot that meets the ball, chosen by footOrientation (the angle
+from the foot's forward axis to the ball-to-target vector: 0 the front, +90 the left side,
+-90 the right side, 180 the heel). A flat face drives the ball along its normal, so the foot is
+turned to yaw = direction - footOrientation, and footOrientation picks which face that is.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from behaviors.kick.body import KickBody, Posture, other, rot_z, transform
+from behaviors.motion.bezier import DEGREES, BezierCurve
+from behaviors.motion.stability import convex_hull, polygon_margin
+from configs.kick_schema import KickSpec, Table1
+
+
+SIDEWAYS_EARLY = 0.25  # share of the sideways travel done at the middle control point
+
+
+@dataclass(frozen=True)
+class Refusal:
+    """The kick cannot be done from here, and why."""
+
+    reason: str
+
+
+@dataclass
+class KickPlan:
+    """A checked plan for one kick. Curves give sole positions (raise, return) or the striking
+    point (kick) in S; yaws are of the kicking sole in S (rad)."""
+
+    support: str
+    foot_orientation: float
+    foot_yaw: float
+    start_yaw: float
+    strike_offset: np.ndarray  # striking point in the kicking sole frame (m)
+    kick_curve: BezierCurve
+    raise_curve: BezierCurve
+    return_curve: BezierCurve
+    contact_fraction: float  # curve parameter at which the striking face reaches the ball
+    ball: np.ndarray
+    direction: float
+    table1: Table1
+    check_margin_m: float = 0.0
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def kick(self) -> str:
+        return other(self.support)
+
+    def sole_on_raise_curve(self, t: float) -> np.ndarray:
+        """Kicking sole pose (4x4, S) at parameter t of the Raise phase: the foot turns toward
+        its kicking yaw only once it is off the ground."""
+        yaw = self.start_yaw + wrap(self.foot_yaw - self.start_yaw) * turning(t)
+        return transform(rot_z(yaw), self.raise_curve(t))
+
+    def sole_on_return_curve(self, t: float) -> np.ndarray:
+        """Kicking sole pose (4x4, S) at parameter t of the Return phase."""
+        yaw = self.foot_yaw + wrap(self.start_yaw - self.foot_yaw) * turning(t)
+        return transform(rot_z(yaw), self.return_curve(t))
+
+    def sole_on_kick_curve(self, t: float) -> np.ndarray:
+        """Kicking sole pose (4x4, S) with the striking point at kick_curve(t)."""
+        strike = self.kick_curve(t)
+        rotation = rot_z(self.foot_yaw)
+        return transform(rotation, strike - rotation @ self.strike_offset)
+
+
+def turning(t: float) -> float:
+    """Share of the foot's turn done at parameter t of a carry: none in the first and last
+    fifth (the foot near the ground), smooth in between."""
+    s = min(max((t - 0.2) / 0.6, 0.0), 1.0)
+    return s * s * (3.0 - 2.0 * s)
+
+
+def wrap(angle: float) -> float:
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def strike_point(polygon: np.ndarray, foot_orientation: float, face_height: float) -> np.ndarray:
+    """Where the ray from the sole's centre toward `foot_orientation` leaves the sole outline,
+    at `face_height` above the sole (sole frame, m)."""
+    centre = polygon.mean(axis=0)
+    direction = np.array([math.cos(foot_orientation), math.sin(foot_orientation)])
+    lo, hi = polygon.min(axis=0), polygon.max(axis=0)
+    with np.errstate(divide="ignore"):
+        reach = np.where(np.abs(direction) > 1e-12,
+                         np.maximum((lo - centre) / direction, (hi - centre) / direction), np.inf)
+    xy = centre + direction * float(reach.min())
+    return np.array([xy[0], xy[1], face_height])
+
+
+def kick_curve(ball: np.ndarray, direction: float, t1: Table1, degree: int,
+               ball_radius: float) -> tuple[BezierCurve, float]:
+    """The striking point's curve: from `a` behind the ball's near surface to `b` past it, along
+    the direction, heights hP0..hP3; and the curve parameter of contact."""
+    d = np.array([math.cos(direction), math.sin(direction)])
+    start = ball[:2] - (ball_radius + t1.a) * d
+    end = ball[:2] + (t1.b - ball_radius) * d
+    heights = {1: [t1.hP0, t1.hP3], 2: [t1.hP0, t1.hP1, t1.hP3],
+               3: [t1.hP0, t1.hP1, t1.hP2, t1.hP3]}[degree]
+    fractions = np.linspace(0.0, 1.0, degree + 1)
+    points = [np.append(start + f * (end - start), h) for f, h in zip(fractions, heights)]
+    return BezierCurve(points), t1.a / (t1.a + t1.b)
+
+
+class KickPlanner:
+    """Plans and checks kicks for one robot body and one kick configuration."""
+
+    def __init__(self, spec: KickSpec, body: KickBody, ball_radius: float) -> None:
+        self.spec, self.body, self.ball_radius = spec, body, ball_radius
+        self.face_height = body.sole_thickness / 2
+
+    def com_target(self, support: str) -> np.ndarray:
+        centre = self.body.soles[support].mean(axis=0)
+        dx, dy = self.spec.planning.com_offset_m
+        return centre + np.array([dx, dy if support == "left" else -dy])
+
+    def plan(self, support: str, pelvis: np.ndarray, kick_sole: np.ndarray, joints: np.ndarray,
+             ball: np.ndarray, direction: float, table1: Table1) -> KickPlan | Refusal:
+        """Plan a kick of the ball at `ball` (S, m) toward `direction` (rad, S) with the foot
+        that is not `support`, from the pelvis and kicking sole poses given (S)."""
+        refusal = self._refuse_early(support, ball)
+        if refusal is not None:
+            return refusal
+        if table1.foot_orientation_deg == "auto":
+            candidates = [math.radians(c) for c in self.spec.planning.candidate_orientations_deg]
+        else:
+            candidates = [math.radians(table1.foot_orientation_deg)]
+        start_yaw = float(np.arctan2(kick_sole[1, 0], kick_sole[0, 0]))
+        # Least foot turning first: the turn the shared HipYawPitch must make.
+        candidates.sort(key=lambda fo: abs(wrap(direction - fo - start_yaw)))
+        reasons = []
+        for scale in self.spec.planning.run_scales:
+            scaled = table1.model_copy(update={"a": table1.a * scale, "b": table1.b * scale,
+                                               "duration_s": table1.duration_s * scale})
+            for fo in candidates:
+                plan = self._plan_with(support, kick_sole, ball, direction, scaled, fo, start_yaw)
+                problem = self._check(plan, pelvis, joints)
+                if problem is None:
+                    if scale != 1.0:
+                        plan.notes.append(f"curve shortened to {scale:.0%} to fit the workspace")
+                    return plan
+                if scale == self.spec.planning.run_scales[0]:
+                    reasons.append(f"footOrientation {math.degrees(fo):.0f} deg: {problem}")
+        return Refusal("no foot orientation gives a feasible path (" + "; ".join(reasons) + ")")
+
+    def _refuse_early(self, support: str, ball: np.ndarray) -> Refusal | None:
+        polygon = self.body.soles[support]
+        if polygon_margin(ball[:2], polygon) > -self.ball_radius:
+            return Refusal("the ball is at the support foot")
+        distance = float(np.linalg.norm(ball[:2] - polygon.mean(axis=0)))
+        if distance > self.spec.planning.max_reach_m:
+            return Refusal(f"the ball is out of reach ({distance:.2f} m from the support foot)")
+        return None
+
+    def _plan_with(self, support: str, kick_sole: np.ndarray, ball: np.ndarray, direction: float,
+                   table1: Table1, fo: float, start_yaw: float) -> KickPlan:
+        kick_side = other(support)
+        strike = strike_point(self.body.soles[kick_side], fo, self.face_height)
+        curve, contact = kick_curve(ball, direction, table1, DEGREES[self.spec.curve],
+                                    self.ball_radius)
+        foot_yaw = wrap(direction - fo)
+        rotation = rot_z(foot_yaw)
+        first_sole = curve(0.0) - rotation @ strike
+        last_sole = curve(1.0) - rotation @ strike
+        home = kick_sole[:3, 3]
+        lift = self.spec.phases.lift_height_m
+        carry = max(lift, self._carry_height(home, first_sole, ball, kick_side),
+                    self._toe_height(support, first_sole))
+        # Out and forward first, sideways last: the foot clears the support foot's heel.
+        forward_first = np.array([first_sole[0], home[1] + SIDEWAYS_EARLY * (first_sole[1] - home[1]),
+                                  max(first_sole[2], home[2] + carry)])
+        raise_curve = BezierCurve([home, home + [0, 0, carry], forward_first, first_sole])
+        above_home = home + [0, 0, lift]
+        back_first = np.array([last_sole[0] + SIDEWAYS_EARLY * (home[0] - last_sole[0]),
+                               last_sole[1] + (1 - SIDEWAYS_EARLY) * (home[1] - last_sole[1]),
+                               max(last_sole[2], above_home[2])])
+        return_curve = BezierCurve([last_sole, last_sole + [0, 0, lift], back_first, above_home])
+        return KickPlan(support, fo, foot_yaw, start_yaw, strike, curve, raise_curve,
+                        return_curve, contact, np.asarray(ball, float), direction, table1)
+
+    def _carry_height(self, home, first_sole, ball, kick_side) -> float:
+        """Sole height needed to carry the foot over the ball on the way to the curve start."""
+        a, b, c = home[:2], first_sole[:2], ball[:2]
+        s = np.clip(np.dot(c - a, b - a) / max(np.dot(b - a, b - a), 1e-12), 0.0, 1.0)
+        miss = float(np.linalg.norm(a + s * (b - a) - c))
+        foot_radius = float(np.linalg.norm(np.ptp(self.body.soles[kick_side], axis=0))) / 2
+        if miss > self.ball_radius + foot_radius:
+            return 0.0
+        return 2 * self.ball_radius + self.spec.planning.ball_clearance_m
+
+    def _toe_height(self, support: str, first_sole: np.ndarray) -> float:
+        """Sole height needed over the support foot when the curve starts near it."""
+        planning = self.spec.planning
+        support_outline = self.body.soles[support]
+        kick_outline = self.body.soles[other(support)] + first_sole[:2]
+        near = polygon_distance(kick_outline, support_outline) < 2 * planning.foot_clearance_m
+        lowest = min(b.height for b in planning.support_foot_blocks)
+        return lowest + 2 * planning.foot_clearance_m if near else 0.0
+
+    # --- checking -------------------------------------------------------------------------
+
+    def check_points(self, plan: KickPlan) -> list[np.ndarray]:
+        """Kicking sole poses (4x4, S) along the whole single-support motion."""
+        n = self.spec.planning.path_check_points
+        ts = np.linspace(0.0, 1.0, n)
+        poses = []
+        poses = [plan.sole_on_raise_curve(t) for t in ts]
+        poses += [plan.sole_on_kick_curve(t) for t in ts]
+        poses += [plan.sole_on_return_curve(t) for t in ts]
+        return poses
+
+    def _check(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray) -> str | None:
+        """None if every point is reachable with a nearly flat sole, balanced, and clear of the
+        support foot; else what is wrong."""
+        p = self.spec.planning
+        target = self.com_target(plan.support)
+        n = p.path_check_points
+        current = pelvis
+        worst_clearance = np.inf
+        for k, sole in enumerate(self.check_points(plan)):
+            on_kick_curve = n <= k < 2 * n
+            max_tilt = math.radians(p.max_sole_tilt_deg if on_kick_curve else p.max_carry_tilt_deg)
+            posture = self.body.solve(plan.support, current, sole, joints, target,
+                                      p.com_iterations, p.yaw_iterations,
+                                      anchor=plan.strike_offset if on_kick_curve else None)
+            current = posture.pelvis
+            kick_solution = getattr(posture.legs, plan.kick)
+            if not posture.reachable:
+                return f"point {k} is out of the leg's reach"
+            if kick_solution.tilt_error_rad > max_tilt:
+                return (f"point {k} needs the sole tilted by "
+                        f"{math.degrees(kick_solution.tilt_error_rad):.1f} deg")
+            reached = self.body.reached_sole(kick_solution, posture.pelvis)
+            clearance = self._feet_clearance(plan, reached)
+            worst_clearance = min(worst_clearance, clearance)
+            if clearance < p.foot_clearance_m:
+                return f"point {k} brings the feet within {1000 * clearance:.0f} mm"
+        plan.check_margin_m = float(worst_clearance)
+        return None
+
+    def _feet_clearance(self, plan: KickPlan, sole: np.ndarray) -> float:
+        """Clearance (m) of the kicking sole (4x4 pose in S) from the support foot's blocks:
+        the horizontal distance to each block it is not far enough above."""
+        corners = self.body.soles[plan.kick]
+        box = np.array([[x, y, z] for x, y in corners for z in (0.0, self.body.sole_thickness)])
+        world = (sole[:3, :3] @ box.T).T + sole[:3, 3]
+        outline, lowest = convex_hull(world[:, :2]), float(world[:, 2].min())
+        support = self.body.soles[plan.support]
+        y_lo, y_hi = support[:, 1].min(), support[:, 1].max()
+        clearance = np.inf
+        for block in self.spec.planning.support_foot_blocks:
+            if lowest - block.height >= self.spec.planning.foot_clearance_m:
+                continue
+            x_lo, x_hi = block.x_range
+            rectangle = np.array([[x_lo, y_lo], [x_hi, y_lo], [x_hi, y_hi], [x_lo, y_hi]])
+            clearance = min(clearance, polygon_distance(outline, rectangle))
+        return clearance
+
+
+def polygon_distance(a: np.ndarray, b: np.ndarray) -> float:
+    """Distance (m) between convex CCW polygons a and b; minus the penetration depth (along the
+    best separating axis) when they overlap."""
+    depth = np.inf
+    for polygon in (a, b):
+        edges = np.roll(polygon, -1, axis=0) - polygon
+        for edge in edges:
+            axis = np.array([-edge[1], edge[0]]) / np.linalg.norm(edge)
+            pa, pb = a @ axis, b @ axis
+            overlap = min(pa.max(), pb.max()) - max(pa.min(), pb.min())
+            if overlap <= 0.0:  # a separating axis: they do not overlap
+                return min(min(-polygon_margin(p, b) for p in a),
+                           min(-polygon_margin(p, a) for p in b))
+            depth = min(depth, overlap)
+    return -float(depth)

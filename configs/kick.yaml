@@ -1,0 +1,74 @@
+# The omnidirectional kick (Ferreira et al., sections 2.1 to 2.4).
+# Lengths and heights in metres, durations in seconds, angles in degrees.
+
+# The paper's Table 1. The curve runs, in the ground plane, along the line from the target
+# through the ball: it starts `a` behind the ball's near surface and ends `b` past it. Heights
+# hP0..hP3 are those of the striking point (the centre of the striking face of the foot) at the
+# four control points.
+table1:
+  a: 0.08
+  b: 0.05
+  hP0: 0.06
+  hP1: 0.04
+  hP2: 0.04
+  hP3: 0.05
+  duration_s: 0.25
+  foot_orientation_deg: auto
+
+curve: cubic            # linear | quadratic | cubic (quadratic uses hP0, hP1 and hP3)
+time_law: smoothstep    # how the curve parameter runs in time during the Kick phase
+
+phases:
+  lean_s: 0.7           # shift the CoM over the support foot
+  raise_s: 0.35         # lift the kicking foot to the curve start
+  return_s: 0.35        # back above its place, not touching the ground
+  unraise_s: 0.7        # foot down, CoM back between the feet
+  lift_height_m: 0.04
+  pelvis_height_m: 0.21 # above the support sole in single support (stand: 0.229): more reach
+  lean_roll_deg: 0.0    # torso roll toward the support foot (a roll asks more of the kicking ankle)
+
+# The paper's Stability module: while the CoM's ground projection is less than
+# required_margin_m inside the support sole, the support-side arm opens by arm_step_deg per
+# cycle up to arm_max_deg, then the support hip and ankle roll tilt by tilt_step_deg per cycle.
+stability:
+  required_margin_m: 0.015
+  release_margin_m: 0.025
+  arm_step_deg: 2.0
+  arm_max_deg: 45.0
+  tilt_step_deg: 0.2
+  tilt_max_deg: 4.0
+  release_fraction: 0.05
+
+planning:
+  candidate_orientations_deg: [0, 90, -90, 180]   # front, left side, right side, heel
+  # Where the curve does not fit the leg's workspace, it is shortened: a and b (and the Kick
+  # phase's duration, so that the foot keeps its speed) are scaled by these factors in turn.
+  run_scales: [1.0, 0.75, 0.5]
+  path_check_points: 15       # points of each curve (raise, kick, return) checked with the IK
+  # Where a flat sole is out of the joint limits the IK tilts it (position first). A tilt in
+  # roll or pitch leaves a flat face's horizontal normal, and so the kick direction, unchanged;
+  # it only moves the striking point a little.
+  max_sole_tilt_deg: 20.0     # on the kick curve
+  max_carry_tilt_deg: 25.0    # while the foot is carried to the curve start and back
+  # The support foot's volume, as slabs along its length (sole frame): a low toe and the
+  # heel with the ankle and shin above it. The kicking foot keeps foot_clearance_m away from
+  # them, seen from above, unless its lowest point is that far above the slab.
+  support_foot_blocks:
+    - {x_range: [0.035, 0.0876], height: 0.025}
+    - {x_range: [-0.0476, 0.035], height: 0.09}
+  foot_clearance_m: 0.008
+  ball_clearance_m: 0.02      # the foot is carried this high over the ball to reach the start
+  max_reach_m: 0.35           # balls farther than this from the support sole are refused
+  replan_threshold_m: 0.015
+  max_ball_speed_mps: 0.6
+  com_offset_m: [0.0, -0.01]    # where the CoM is kept: from the support sole's centre (y mirrored for the right foot)
+  com_iterations: 4
+  yaw_iterations: 6
+
+# Kick power: a requested distance picks the Kick phase's duration and the curve lengths by
+# linear interpolation in this table (measured with `run_agent.py bench kick-power`).
+power:
+  - {distance_m: 0.5, duration_s: 0.45, a: 0.06, b: 0.04}
+  - {distance_m: 1.0, duration_s: 0.25, a: 0.08, b: 0.05}
+  - {distance_m: 1.5, duration_s: 0.18, a: 0.09, b: 0.06}
+  - {distance_m: 2.0, duration_s: 0.14, a: 0.10, b: 0.06}

@@ -1,0 +1,97 @@
+"""Schema of configs/kick.yaml: the omnidirectional kick's parameters (the paper's Table 1),
+its phases, its stability loop and its power calibration."""
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field, model_validator
+
+from configs.schema import Strict
+
+
+class Table1(Strict):
+    """The paper's Table 1. Lengths and heights in metres, the duration in seconds."""
+
+    a: float = Field(gt=0, description="distance from the ball to the curve start")
+    b: float = Field(ge=0, description="distance from the ball to the curve end")
+    hP0: float = Field(ge=0)
+    hP1: float = Field(ge=0)
+    hP2: float = Field(ge=0)
+    hP3: float = Field(ge=0)
+    duration_s: float = Field(gt=0, description="of the Kick phase")
+    foot_orientation_deg: float | Literal["auto"] = Field(
+        description="angle from the foot's forward axis to the ball-to-target vector: 0 strikes "
+                    "with the front, +-90 with a side, 180 with the heel; auto chooses")
+
+
+class Phases(Strict):
+    lean_s: float = Field(gt=0)
+    raise_s: float = Field(gt=0)
+    return_s: float = Field(gt=0)
+    unraise_s: float = Field(gt=0)
+    lift_height_m: float = Field(gt=0, description="of the sole while the foot is carried")
+    pelvis_height_m: float = Field(gt=0, description="above the support sole in single support")
+    lean_roll_deg: float = Field(ge=0, description="torso roll toward the support foot")
+
+
+class StabilitySpec(Strict):
+    required_margin_m: float = Field(ge=0)
+    release_margin_m: float = Field(ge=0)
+    arm_step_deg: float = Field(gt=0)
+    arm_max_deg: float = Field(gt=0)
+    tilt_step_deg: float = Field(gt=0)
+    tilt_max_deg: float = Field(ge=0)
+    release_fraction: float = Field(ge=0, le=1)
+
+
+class PlanningSpec(Strict):
+    candidate_orientations_deg: list[float] = Field(min_length=1)
+    run_scales: list[float] = Field(min_length=1)
+    path_check_points: int = Field(ge=2)
+    max_sole_tilt_deg: float = Field(ge=0, description="accepted sole tilt on the kick curve")
+    max_carry_tilt_deg: float = Field(ge=0, description="accepted sole tilt while carried")
+    support_foot_blocks: list["FootBlock"] = Field(
+        min_length=1, description="the support foot's volume the kicking foot must keep out of")
+    ball_clearance_m: float = Field(ge=0, description="over the ball when carried past it")
+    max_reach_m: float = Field(gt=0, description="balls farther from the support sole are refused")
+    foot_clearance_m: float = Field(ge=0, description="between the feet, seen from above")
+    replan_threshold_m: float = Field(gt=0, description="ball displacement that triggers it")
+    max_ball_speed_mps: float = Field(gt=0, description="faster balls are not kicked")
+    com_offset_m: tuple[float, float] = Field(description="CoM target from the support sole centre (m), y to the left for the left foot, mirrored for the right")
+    com_iterations: int = Field(ge=1)
+    yaw_iterations: int = Field(ge=1)
+
+
+class FootBlock(Strict):
+    """A slab of the support foot: its x extent in the sole frame and its height (m)."""
+
+    x_range: tuple[float, float]
+    height: float = Field(gt=0)
+
+
+class PowerPoint(Strict):
+    distance_m: float = Field(gt=0)
+    duration_s: float = Field(gt=0)
+    a: float = Field(gt=0)
+    b: float = Field(ge=0)
+
+
+class KickSpec(Strict):
+    table1: Table1
+    curve: Literal["linear", "quadratic", "cubic"]
+    time_law: Literal["linear", "smoothstep", "minimum_jerk"]
+    phases: Phases
+    stability: StabilitySpec
+    planning: PlanningSpec
+    power: list[PowerPoint] = Field(min_length=2, description="requested distance -> parameters")
+
+    @model_validator(mode="after")
+    def _power_sorted(self) -> "KickSpec":
+        distances = [p.distance_m for p in self.power]
+        if distances != sorted(distances):
+            raise ValueError("power: points must be in increasing distance_m")
+        return self
+
+
+PlanningSpec.model_rebuild()
+KickSpec.model_rebuild()

@@ -1,0 +1,145 @@
+"""One kick experiment in the simulator: a standing robot, a ball, a kick, the ball's rest.
+
+The robot stands at the origin facing +x on the `sim3d` field (room to roll); the ball is put at
+(x, y) in the robot's pelvis-ground frame, optionally rolling. The agent perceives the ball with
+its own noisy vision, decides to kick (agent.kick_decision.KickOnce) and kicks. The trial ends
+when the ball has rested for `rest_hold_s` (or at `timeout_s`). Ground truth (ball rest point,
+contact time, fall) is read here, on the simulator side, for the result.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+from agent.agent import Agent
+from agent.interface import JOINT_NAMES
+from agent.kick_decision import KickOnce
+from configs import load, preset_path
+from configs.schema import FieldSpec, SimSpec
+from sim.match import SIM_CONFIG, load_agent_config
+from sim.nao_urdf import load_body
+from sim.referee import Referee
+from sim.simulation import Simulation
+
+REST_SPEED_MPS = 0.01
+
+
+@dataclass
+class KickTrial:
+    ball_xy: tuple[float, float]
+    direction_deg: float
+    distance_m: float | None = None
+    foot: str = "auto"
+    ball_velocity_xy: tuple[float, float] = (0.0, 0.0)
+    seed: int = 0
+    gui: bool = False
+    field: str = "sim3d"
+    timeout_s: float = 14.0
+    rest_hold_s: float = 0.5
+    noise: bool = True
+    params_path: str | None = None
+    record: str | None = None
+
+
+def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
+    """Run one kick and return its JSON-ready result (see the kick command for the keys)."""
+    sim_spec = load(SimSpec, SIM_CONFIG)
+    if not trial.noise:
+        sim_spec = sim_spec.model_copy(update={"sensors": sim_spec.sensors.model_copy(
+            update={"enabled": False})})
+    field = load(FieldSpec, preset_path("field", trial.field))
+    config = load_agent_config(sim_spec)
+    if trial.params_path is not None:
+        from configs.kick_schema import KickSpec
+
+        config.kick = load(KickSpec, trial.params_path)
+    decision = KickOnce(trial.direction_deg, trial.distance_m, trial.foot)
+    agent = Agent(config, decision=decision)
+    simulation = Simulation(field, sim_spec, load_body(),
+                            Referee(field, sim_spec.ball.radius, 3600.0), seed=trial.seed,
+                            gui=trial.gui)
+    stand = np.radians([config.stand.posture_deg[n] for n in JOINT_NAMES])
+    player = simulation.add_player("blue", 1, "left", (0.0, 0.0, 0.0), stand, agent)
+    robot, world = player.robot, simulation.world
+    start = robot.link_pose("pelvis")
+    start_xy, start_yaw = start.position[:2].copy(), math.atan2(start.rotation[1, 0], start.rotation[0, 0])
+    to_world = np.array([[math.cos(start_yaw), -math.sin(start_yaw)],
+                         [math.sin(start_yaw), math.cos(start_yaw)]])
+    ball_world = start_xy + to_world @ np.asarray(trial.ball_xy, float)
+    velocity_world = to_world @ np.asarray(trial.ball_velocity_xy, float)
+    world.place_ball(ball_world, (0.0, 0.0))
+    recorder = None
+    if trial.record:
+        from sim.recorder import Recorder
+
+        recorder = Recorder(trial.record, world, 25.0, (640, 360))
+        recorder.close_up(ball_world)
+    contact_time, rest_since, kicked_at = None, None, None
+    trace_rows = []
+    rolling_started = not any(trial.ball_velocity_xy)
+    while world.time_s < trial.timeout_s:
+        if not rolling_started and decision._seen_since is not None:
+            world.place_ball(world.ball_position()[:2], velocity_world)  # roll once it is seen
+            rolling_started = True
+        simulation.step()
+        if recorder is not None:
+            recorder.maybe_capture()
+        if decision.kick_time_s is not None and kicked_at is None:
+            kicked_at = world.time_s - simulation.sim.physics.cycle_s
+        if contact_time is None and kicked_at is not None and pb.getContactPoints(
+                world.ball_id, robot.id, physicsClientId=world.client):
+            contact_time = world.time_s - kicked_at
+        if trace:
+            trace_rows.append(_trace_row(world, robot))
+        kick = agent.behaviors.behaviors["kick"]
+        finished = kicked_at is not None and (kick.done() or kick.log.refused)
+        speed = float(np.linalg.norm(world.ball_velocity()[:2]))
+        if finished and speed < REST_SPEED_MPS:
+            rest_since = rest_since if rest_since is not None else world.time_s
+            if world.time_s - rest_since >= trial.rest_hold_s and agent.behaviors.current.done():
+                break
+        else:
+            rest_since = None
+    if recorder is not None:
+        recorder.close()
+    kick = agent.behaviors.behaviors["kick"]
+    rest_robot = to_world.T @ (world.ball_position()[:2] - start_xy)
+    moved = rest_robot - np.asarray(trial.ball_xy, float)
+    result = _result(trial, kick, rest_robot, moved, contact_time, player.falls > 0, kicked_at)
+    if trace:
+        result["trace"] = trace_rows
+    simulation.close()
+    return result
+
+
+def _trace_row(world, robot) -> dict:
+    sole = robot.link_pose("r_sole")
+    return {"t": world.time_s, "ball": world.ball_position().tolist(),
+            "r_sole": sole.position.tolist(), "l_sole": robot.link_pose("l_sole").position.tolist(),
+            "tilt_deg": math.degrees(robot.torso_tilt())}
+
+
+def _result(trial, kick, rest, moved, contact_time, fell, kicked_at) -> dict:
+    distance = float(np.linalg.norm(moved))
+    kicked = kick.log.refused is None and kicked_at is not None and contact_time is not None
+    direction = math.degrees(math.atan2(moved[1], moved[0])) if distance > 0.05 else None
+    error = None if direction is None else (direction - trial.direction_deg + 180) % 360 - 180
+    plan = kick.log.plan
+    return {
+        "ball_start_m": list(trial.ball_xy), "direction_deg": trial.direction_deg,
+        "distance_request_m": trial.distance_m,
+        "foot": None if plan is None else plan.kick, "kicked": bool(kicked),
+        "reason": kick.log.refused or kick.log.aborted,
+        "ball_rest_m": [round(float(v), 4) for v in rest],
+        "resulting_direction_deg": None if direction is None else round(direction, 3),
+        "error_deg": None if error is None else round(error, 3),
+        "distance_m": round(distance, 4), "fell": bool(fell),
+        "contact_time_s": None if contact_time is None else round(contact_time, 3),
+        "foot_orientation_deg": None if plan is None else round(math.degrees(plan.foot_orientation)),
+        "replans": kick.log.replans, "seed": trial.seed,
+        "min_stability_margin_m": (round(min(m for _, m in kick.log.margins), 4)
+                                   if kick.log.margins else None),
+    }
