@@ -16,6 +16,7 @@ class KickOnce:
     distance_m: float | None = None
     foot: str = "auto"
     settle_s: float = 0.6
+    max_ball_sigma_m: float = 0.01  # kick once the ball estimate is this certain
     kick_time_s: float | None = None  # when the kick was requested (agent time)
     _seen_since: float | None = field(default=None, repr=False)
 
@@ -30,7 +31,9 @@ class KickOnce:
             return
         if self._seen_since is None:
             self._seen_since = world.time_s
-        if world.time_s - self._seen_since < self.settle_s or not behaviors.current.done():
+        settling = (world.time_s - self._seen_since < self.settle_s
+                    or world.ball.position_sigma_m > self.max_ball_sigma_m)
+        if settling or not behaviors.current.done():
             behaviors.request("stand")
             return
         arguments = {"direction_deg": self.direction_deg, "foot": self.foot}

@@ -25,6 +25,8 @@ phases:
   unraise_s: 0.7        # foot down, CoM back between the feet
   lift_height_m: 0.04
   pelvis_height_m: 0.21 # above the support sole in single support (stand: 0.229): more reach
+  command_lead_s: 0.02  # the servos lag their targets: send each target this much earlier
+  yaw_feedback_gain: 1.0 # Kick phase: share of the measured foot yaw error corrected per cycle
   lean_roll_deg: 0.0    # torso roll toward the support foot (a roll asks more of the kicking ankle)
 
 # The paper's Stability module: while the CoM's ground projection is less than

@@ -32,6 +32,8 @@ class Phases(Strict):
     lift_height_m: float = Field(gt=0, description="of the sole while the foot is carried")
     pelvis_height_m: float = Field(gt=0, description="above the support sole in single support")
     lean_roll_deg: float = Field(ge=0, description="torso roll toward the support foot")
+    command_lead_s: float = Field(ge=0, description="targets sent this far ahead in single support")
+    yaw_feedback_gain: float = Field(ge=0, le=1, description="per cycle, on the measured foot yaw")
 
 
 class StabilitySpec(Strict):

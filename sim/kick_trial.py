@@ -12,7 +12,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet as pb
 
 from agent.agent import Agent
 from agent.interface import JOINT_NAMES
@@ -77,7 +76,8 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
 
         recorder = Recorder(trial.record, world, 25.0, (640, 360))
         recorder.close_up(ball_world)
-    contact_time, rest_since, kicked_at = None, None, None
+    contact = world.watch_contact(world.ball_id, robot.id)
+    rest_since, kicked_at, estimate_error = None, None, None
     trace_rows = []
     rolling_started = not any(trial.ball_velocity_xy)
     while world.time_s < trial.timeout_s:
@@ -88,10 +88,8 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         if recorder is not None:
             recorder.maybe_capture()
         if decision.kick_time_s is not None and kicked_at is None:
-            kicked_at = world.time_s - simulation.sim.physics.cycle_s
-        if contact_time is None and kicked_at is not None and pb.getContactPoints(
-                world.ball_id, robot.id, physicsClientId=world.client):
-            contact_time = world.time_s - kicked_at
+            kicked_at = decision.kick_time_s
+            estimate_error = _estimate_error(agent, robot, world)
         if trace:
             trace_rows.append(_trace_row(world, robot))
         kick = agent.behaviors.behaviors["kick"]
@@ -108,11 +106,26 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     kick = agent.behaviors.behaviors["kick"]
     rest_robot = to_world.T @ (world.ball_position()[:2] - start_xy)
     moved = rest_robot - np.asarray(trial.ball_xy, float)
+    contact_time = (None if contact.first_time_s is None or kicked_at is None
+                    else contact.first_time_s - kicked_at)
     result = _result(trial, kick, rest_robot, moved, contact_time, player.falls > 0, kicked_at)
+    result["ball_estimate_error_m"] = estimate_error
     if trace:
         result["trace"] = trace_rows
     simulation.close()
     return result
+
+
+def _estimate_error(agent, robot, world) -> float | None:
+    """Distance (m) between the agent's ball estimate and the true ball when it decided."""
+    if not agent.world.ball.known:
+        return None
+    pelvis = robot.link_pose("pelvis")
+    heading = math.atan2(pelvis.rotation[1, 0], pelvis.rotation[0, 0])
+    c, s = math.cos(heading), math.sin(heading)
+    offset = world.ball_position()[:2] - pelvis.position[:2]
+    truth = np.array([c * offset[0] + s * offset[1], -s * offset[0] + c * offset[1]])
+    return round(float(np.linalg.norm(truth - agent.world.ball.position[:2])), 4)
 
 
 def _trace_row(world, robot) -> dict:

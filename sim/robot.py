@@ -91,8 +91,11 @@ class SimRobot:
             pb.changeDynamics(self.id, link, linearDamping=0.0, angularDamping=0.0,
                               lateralFriction=self.sim.ground.lateral_friction, physicsClientId=c)
         for foot in self._foot_ids.values():
+            # Friction anchors keep a standing foot from creeping (without them a standing NAO
+            # turned by a degree in its first two seconds).
             pb.changeDynamics(self.id, foot, lateralFriction=self.sim.foot.lateral_friction,
-                              restitution=self.sim.foot.restitution, physicsClientId=c)
+                              restitution=self.sim.foot.restitution, frictionAnchor=1,
+                              physicsClientId=c)
 
     def _colour(self, body: RobotBody, team: str) -> None:
         rgba = body.team_colours.get(team)

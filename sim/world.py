@@ -7,6 +7,7 @@ PyBullet runs in DIRECT mode (headless) unless `gui=True`. The world advances on
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import pybullet as pb
@@ -21,6 +22,13 @@ GOAL_COLOURS = {"left": (0.95, 0.85, 0.2, 1.0), "right": (0.95, 0.85, 0.2, 1.0)}
 FLAG = (0.95, 0.3, 0.8, 1.0)
 BALL_COLOUR = (1.0, 0.45, 0.05, 1.0)
 MARKING_HEIGHT = 0.001
+
+
+@dataclass
+class ContactWatch:
+    body_a: int
+    body_b: int
+    first_time_s: float | None = None
 
 
 class SimWorld:
@@ -43,6 +51,7 @@ class SimWorld:
             pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 0, physicsClientId=c)
         self.time_s = 0.0
         self.robots: list[SimRobot] = []
+        self._watches: list[ContactWatch] = []
         self._build_ground()
         self._build_markings()
         for side in ("left", "right"):
@@ -114,12 +123,13 @@ class SimWorld:
                                collide=False)
 
     def _build_ball(self) -> int:
+        """The ball, parked beyond the touch line until `place_ball` puts it in play."""
         c, spec = self.client, self.sim.ball
         collision = pb.createCollisionShape(pb.GEOM_SPHERE, radius=spec.radius, physicsClientId=c)
         visual = pb.createVisualShape(pb.GEOM_SPHERE, radius=spec.radius, rgbaColor=BALL_COLOUR,
                                       physicsClientId=c)
-        ball = pb.createMultiBody(spec.mass, collision, visual, [0, 0, spec.radius],
-                                  physicsClientId=c)
+        parked = [0.0, -(self.field.width / 2 + self.field.border / 2), spec.radius]
+        ball = pb.createMultiBody(spec.mass, collision, visual, parked, physicsClientId=c)
         inertia = 2.0 / 3.0 * spec.mass * spec.radius ** 2  # a hollow sphere
         pb.changeDynamics(ball, -1, lateralFriction=spec.lateral_friction,
                           rollingFriction=spec.rolling_friction,
@@ -154,12 +164,23 @@ class SimWorld:
 
     # --- stepping -------------------------------------------------------------------------
 
+    def watch_contact(self, body_a: int, body_b: int) -> "ContactWatch":
+        """Record the first physics step at which bodies a and b touch (ground truth)."""
+        watch = ContactWatch(body_a, body_b)
+        self._watches.append(watch)
+        return watch
+
     def step_cycle(self) -> None:
         """Advance one agent cycle: `steps_per_cycle` physics steps, motors updated each step."""
-        for _ in range(self.sim.physics.steps_per_cycle):
+        dt = self.sim.physics.time_step_s
+        for k in range(self.sim.physics.steps_per_cycle):
             for robot in self.robots:
                 robot.apply_motors()
             pb.stepSimulation(physicsClientId=self.client)
+            for watch in self._watches:
+                if watch.first_time_s is None and pb.getContactPoints(
+                        watch.body_a, watch.body_b, physicsClientId=self.client):
+                    watch.first_time_s = self.time_s + (k + 1) * dt
         self.time_s += self.sim.physics.cycle_s
 
     def close(self) -> None:

@@ -21,7 +21,7 @@ from behaviors.base import Behavior
 from behaviors.kick.body import KickBody, Posture, other, rot_z, transform, yaw_of
 from behaviors.kick.phases import (SINGLE_SUPPORT, Phase, inverse_time_law, next_phase,
                                    time_law)
-from behaviors.kick.planner import KickPlan, KickPlanner, Refusal
+from behaviors.kick.planner import KickPlan, KickPlanner, Refusal, wrap
 from behaviors.kick.power import table1_for_distance
 from behaviors.motion.stability import StabilityController, StabilityLimits
 from behaviors.stand import minimum_jerk
@@ -80,6 +80,8 @@ class OmniKick(Behavior):
         self.direction_robot = math.radians(direction_deg)
         self.start_joints = world.joint_angles.copy()
         self._time_s = world.time_s
+        self._yaw_correction = 0.0
+        self._last_pelvis = None
         refusal = self._ball_refusal(world)
         if refusal is None:
             refusal = self._plan_first(world, foot)
@@ -182,7 +184,11 @@ class OmniKick(Behavior):
             self._follow_the_ball(world)
         if self.phase == Phase.DONE:
             return self.start_joints.copy()
-        posture = self._posture(s)
+        if self.phase == Phase.KICK:
+            self._correct_yaw(world)
+        if self.phase in SINGLE_SUPPORT:  # lead the lagging servos along the fast motions
+            s += self.spec.phases.command_lead_s / self._duration(self.phase)
+        posture = self._posture(min(s, 1.0))
         return self._stabilised(posture, world)
 
     def _posture(self, s: float) -> Posture:
@@ -194,12 +200,14 @@ class OmniKick(Behavior):
             target = self.com_start + u * (self.com_target - self.com_start)
             return self.body.solve(self.support, pelvis, self.home, self.start_joints, target,
                                    p.com_iterations, p.yaw_iterations)
-        previous = self._last_pelvis if hasattr(self, "_last_pelvis") else self.lean.pelvis
+        previous = self._last_pelvis if self._last_pelvis is not None else self.lean.pelvis
         if self.phase == Phase.RAISE:
             sole, anchor = plan.sole_on_raise_curve(time_law("smoothstep", s)), None
         elif self.phase == Phase.KICK:
             t = time_law(self.spec.time_law, s)
             sole, anchor = plan.sole_on_kick_curve(t), plan.strike_offset
+            sole = sole.copy()
+            sole[:3, :3] = sole[:3, :3] @ rot_z(self._yaw_correction)
             self.log.planned_strike.append(plan.kick_curve(t))
         elif self.phase == Phase.RETURN:
             sole, anchor = plan.sole_on_return_curve(time_law("smoothstep", s)), None
@@ -215,6 +223,14 @@ class OmniKick(Behavior):
                                   anchor=anchor)
         self._last_pelvis = posture.pelvis
         return posture
+
+    def _correct_yaw(self, world: "WorldModel") -> None:
+        """During the Kick phase, steer the commanded foot yaw against the yaw the foot really
+        has over the support foot (forward kinematics of the measured joints): the face's normal
+        sets the ball's direction, and the fast swing twists the leg."""
+        _, kick_sole = self.body.frames_from_joints(self.support, world.joint_angles)
+        error = wrap(yaw_of(kick_sole) - self.plan.foot_yaw)
+        self._yaw_correction -= self.spec.phases.yaw_feedback_gain * error
 
     @staticmethod
     def _blend(a: np.ndarray, b: np.ndarray, u: float) -> np.ndarray:
@@ -273,7 +289,7 @@ class OmniKick(Behavior):
         return self.plan.sole_on_raise_curve(time_law("smoothstep", s))
 
     def _last_or_lean_pelvis(self) -> np.ndarray:
-        return getattr(self, "_last_pelvis", self.lean.pelvis)
+        return self._last_pelvis if self._last_pelvis is not None else self.lean.pelvis
 
     def _abort(self, reason: str, time_s: float) -> None:
         self.log.aborted = reason

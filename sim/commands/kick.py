@@ -1,0 +1,83 @@
+"""`kick`: a standing robot kicks a ball toward a direction, from its own noisy perception.
+
+The ball is put at (X, Y) metres in the robot's pelvis-ground frame (x forward, y left),
+optionally rolling; the robot sees it, plans and kicks, and the run waits until the ball rests.
+"""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from sim.commands import CommandError, parse_floats
+from sim.commands.common import add_common, write_json
+
+KICKERS = ("omni", "keyframe")
+
+
+def add_parser(subparsers) -> argparse.ArgumentParser:
+    parser = subparsers.add_parser("kick", help="one kick from a standing robot",
+                                   description=__doc__)
+    add_kick_options(parser)
+    parser.add_argument("--record", type=Path, metavar="FILE",
+                        help="write a video (.mp4 or .gif) rendered headless")
+    add_common(parser)
+    return parser
+
+
+def add_kick_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--ball", required=True, metavar="X,Y",
+                        help="ball position (m) in the robot's pelvis-ground frame")
+    parser.add_argument("--direction", required=True, metavar="DEG",
+                        help="target direction (deg), 0 = forward, positive to the left")
+    parser.add_argument("--distance", metavar="M", help="requested rolling distance (m)")
+    parser.add_argument("--foot", choices=("auto", "left", "right"), default="auto")
+    parser.add_argument("--ball-velocity", metavar="VX,VY", default="0,0",
+                        help="the ball rolls at this velocity (m/s, robot frame) once seen")
+    parser.add_argument("--kicker", choices=KICKERS, default="omni")
+    parser.add_argument("--params", type=Path, metavar="FILE",
+                        help="kick parameter file (default configs/kick.yaml)")
+    parser.add_argument("--no-noise", action="store_true", help="switch sensor noise off")
+
+
+def trial_from_args(args: argparse.Namespace):
+    from sim.kick_trial import KickTrial
+
+    ball = parse_floats(args.ball, "--ball", (2,))
+    (direction,) = parse_floats(args.direction, "--direction", (1,))
+    distance = None
+    if args.distance is not None:
+        (distance,) = parse_floats(args.distance, "--distance", (1,))
+        if distance <= 0:
+            raise CommandError(f"--distance: expected a positive number of metres, got {distance}")
+    velocity = parse_floats(args.ball_velocity, "--ball-velocity", (2,))
+    if args.params is not None:
+        from configs import load
+        from configs.kick_schema import KickSpec
+
+        load(KickSpec, args.params)  # a bad file is reported before the simulation starts
+    if args.kicker != "omni":
+        raise CommandError("--kicker keyframe: the keyframe kick is not built yet (issue 6)")
+    return KickTrial(ball_xy=tuple(ball), direction_deg=direction, distance_m=distance,
+                     foot=args.foot, ball_velocity_xy=tuple(velocity), seed=args.seed,
+                     gui=getattr(args, "gui", False), noise=not args.no_noise,
+                     params_path=str(args.params) if args.params else None,
+                     record=str(args.record) if getattr(args, "record", None) else None)
+
+
+def run(args: argparse.Namespace) -> int:
+    from sim.kick_trial import run_kick_trial
+
+    trial = trial_from_args(args)
+    result = run_kick_trial(trial)
+    print(f"kick toward {trial.direction_deg:g} deg, ball at ({trial.ball_xy[0]:.3f}, "
+          f"{trial.ball_xy[1]:.3f}) m")
+    if not result["kicked"]:
+        print(f"  not kicked: {result['reason']}")
+    else:
+        print(f"  foot {result['foot']} (footOrientation {result['foot_orientation_deg']} deg), "
+              f"contact {result['contact_time_s']:.2f} s after the command")
+    print(f"  ball rests at ({result['ball_rest_m'][0]:.3f}, {result['ball_rest_m'][1]:.3f}) m: "
+          f"{result['distance_m']:.2f} m toward {result['resulting_direction_deg']} deg "
+          f"(error {result['error_deg']} deg); fell: {'yes' if result['fell'] else 'no'}")
+    write_json(args.json, result)
+    return 0 if result["kicked"] or result["reason"] else 1
