@@ -45,7 +45,8 @@ planning:
   candidate_orientations_deg: [0, 90, -90, 180]   # front, left side, right side, heel
   # Where the curve does not fit the leg's workspace, it is shortened: a and b (and the Kick
   # phase's duration, so that the foot keeps its speed) are scaled by these factors in turn.
-  run_scales: [1.0, 0.75, 0.5]
+  run_scales: [1.0, 0.75, 0.5, 0.35, 0.25]
+  min_kick_duration_s: 0.1   # a shortened Kick phase lasts at least this long
   path_check_points: 15       # points of each curve (raise, kick, return) checked with the IK
   # Where a flat sole is out of the joint limits the IK tilts it (position first). A tilt in
   # roll or pitch leaves a flat face's horizontal normal, and so the kick direction, unchanged;
@@ -61,7 +62,7 @@ planning:
   foot_clearance_m: 0.008
   ball_clearance_m: 0.02      # the foot is carried this high over the ball to reach the start
   max_reach_m: 0.35           # balls farther than this from the support sole are refused
-  replan_threshold_m: 0.015
+  replan_threshold_m: 0.03    # during Lean; once the foot is off the ground the plan holds
   max_ball_speed_mps: 0.6
   com_offset_m: [0.0, -0.01]    # where the CoM is kept: from the support sole's centre (y mirrored for the right foot)
   com_iterations: 4

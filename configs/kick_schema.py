@@ -49,6 +49,7 @@ class StabilitySpec(Strict):
 class PlanningSpec(Strict):
     candidate_orientations_deg: list[float] = Field(min_length=1)
     run_scales: list[float] = Field(min_length=1)
+    min_kick_duration_s: float = Field(gt=0)
     path_check_points: int = Field(ge=2)
     max_sole_tilt_deg: float = Field(ge=0, description="accepted sole tilt on the kick curve")
     max_carry_tilt_deg: float = Field(ge=0, description="accepted sole tilt while carried")

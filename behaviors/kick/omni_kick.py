@@ -23,6 +23,7 @@ from behaviors.kick.phases import (SINGLE_SUPPORT, Phase, inverse_time_law, next
                                    time_law)
 from behaviors.kick.planner import KickPlan, KickPlanner, Refusal, wrap
 from behaviors.kick.power import table1_for_distance
+from behaviors.motion.bezier import BezierCurve, CompositePath
 from behaviors.motion.stability import StabilityController, StabilityLimits
 from behaviors.stand import minimum_jerk
 from configs.kick_schema import KickSpec
@@ -180,7 +181,7 @@ class OmniKick(Behavior):
             if self.phase == Phase.DONE:
                 return self.start_joints.copy()
             s = 0.0
-        if self.phase in (Phase.LEAN, Phase.RAISE):
+        if self.phase == Phase.LEAN:
             self._follow_the_ball(world)
         if self.phase == Phase.DONE:
             return self.start_joints.copy()
@@ -296,14 +297,13 @@ class OmniKick(Behavior):
         if self.phase == Phase.LEAN:
             self._last_pelvis = self._blend(self.pelvis_start, self.lean.pelvis, minimum_jerk(
                 (time_s - self._phase_start) / self._duration(Phase.LEAN)))
-            self.plan.return_curve = type(self.plan.return_curve)(
-                [self.home[:3, 3]] * 2 + [self.home[:3, 3]] * 2)
+            self.plan.return_curve = CompositePath([BezierCurve([self.home[:3, 3]] * 4)])
             self._enter(Phase.UNRAISE, time_s)
         else:
             sole = self._current_sole()[:3, 3]
             above = self.home[:3, 3] + [0, 0, self.spec.phases.lift_height_m]
-            self.plan.return_curve = type(self.plan.return_curve)(
-                [sole, sole + [0, 0, 0.02], above + [0, 0, 0.02], above])
+            self.plan.return_curve = CompositePath([BezierCurve(
+                [sole, sole + [0, 0, 0.02], above + [0, 0, 0.02], above])])
             self.plan.foot_yaw = yaw_of(self.plan.sole_on_raise_curve(
                 time_law("smoothstep", (time_s - self._phase_start) / self._duration(Phase.RAISE))))
             self._enter(Phase.RETURN, time_s)

@@ -17,12 +17,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from behaviors.kick.body import KickBody, Posture, other, rot_z, transform
-from behaviors.motion.bezier import DEGREES, BezierCurve
+from behaviors.motion.bezier import DEGREES, BezierCurve, CompositePath
 from behaviors.motion.stability import convex_hull, polygon_margin
 from configs.kick_schema import KickSpec, Table1
-
-
-SIDEWAYS_EARLY = 0.25  # share of the sideways travel done at the middle control point
 
 
 @dataclass(frozen=True)
@@ -43,8 +40,8 @@ class KickPlan:
     start_yaw: float
     strike_offset: np.ndarray  # striking point in the kicking sole frame (m)
     kick_curve: BezierCurve
-    raise_curve: BezierCurve
-    return_curve: BezierCurve
+    raise_curve: CompositePath
+    return_curve: CompositePath
     contact_fraction: float  # curve parameter at which the striking face reaches the ball
     ball: np.ndarray
     direction: float
@@ -140,18 +137,25 @@ class KickPlanner:
         candidates.sort(key=lambda fo: abs(wrap(direction - fo - start_yaw)))
         reasons = []
         for scale in self.spec.planning.run_scales:
-            scaled = table1.model_copy(update={"a": table1.a * scale, "b": table1.b * scale,
-                                               "duration_s": table1.duration_s * scale})
+            scaled = self._shortened(table1, scale)
             for fo in candidates:
                 plan = self._plan_with(support, kick_sole, ball, direction, scaled, fo, start_yaw)
-                problem = self._check(plan, pelvis, joints)
+                problem = self._check_and_route(plan, pelvis, joints)
                 if problem is None:
                     if scale != 1.0:
                         plan.notes.append(f"curve shortened to {scale:.0%} to fit the workspace")
                     return plan
                 if scale == self.spec.planning.run_scales[0]:
                     reasons.append(f"footOrientation {math.degrees(fo):.0f} deg: {problem}")
-        return Refusal("no foot orientation gives a feasible path (" + "; ".join(reasons) + ")")
+        return Refusal("no foot orientation gives a feasible path, even with the curve shortened "
+                       "(full length: " + "; ".join(reasons) + ")")
+
+    def _shortened(self, table1: Table1, scale: float) -> Table1:
+        """Table 1 with the curve scaled by `scale` and the Kick phase's duration with it (down
+        to the minimum duration), so that the foot keeps its speed as long as it can."""
+        shortest = min(table1.duration_s, self.spec.planning.min_kick_duration_s)
+        return table1.model_copy(update={"a": table1.a * scale, "b": table1.b * scale,
+                                         "duration_s": max(table1.duration_s * scale, shortest)})
 
     def _refuse_early(self, support: str, ball: np.ndarray) -> Refusal | None:
         polygon = self.body.soles[support]
@@ -173,20 +177,42 @@ class KickPlanner:
         first_sole = curve(0.0) - rotation @ strike
         last_sole = curve(1.0) - rotation @ strike
         home = kick_sole[:3, 3]
-        lift = self.spec.phases.lift_height_m
-        carry = max(lift, self._carry_height(home, first_sole, ball, kick_side),
-                    self._toe_height(support, first_sole))
-        # Out and forward first, sideways last: the foot clears the support foot's heel.
-        forward_first = np.array([first_sole[0], home[1] + SIDEWAYS_EARLY * (first_sole[1] - home[1]),
-                                  max(first_sole[2], home[2] + carry)])
-        raise_curve = BezierCurve([home, home + [0, 0, carry], forward_first, first_sole])
-        above_home = home + [0, 0, lift]
-        back_first = np.array([last_sole[0] + SIDEWAYS_EARLY * (home[0] - last_sole[0]),
-                               last_sole[1] + (1 - SIDEWAYS_EARLY) * (home[1] - last_sole[1]),
-                               max(last_sole[2], above_home[2])])
-        return_curve = BezierCurve([last_sole, last_sole + [0, 0, lift], back_first, above_home])
+        raise_curve = self._carry_routes(home, first_sole, ball, kick_side, support)[0]
+        above_home = home + [0, 0, self.spec.phases.lift_height_m]
+        return_curve = self._carry_routes(last_sole, above_home, ball, kick_side, support,
+                                          forward_first=False)[0]
         return KickPlan(support, fo, foot_yaw, start_yaw, strike, curve, raise_curve,
                         return_curve, contact, np.asarray(ball, float), direction, table1)
+
+    def _carry_routes(self, start: np.ndarray, end: np.ndarray, ball: np.ndarray,
+                      kick_side: str, support: str, forward_first: bool = True
+                      ) -> list[CompositePath]:
+        """Candidate paths through the air from `start` to `end` (sole positions, S), best
+        guess first: diagonal, along x then sideways, sideways then along x; each low, then
+        high enough to pass over the support foot's toe, then over the ball."""
+        lift = self.spec.phases.lift_height_m
+        heights = [lift, self._toe_height(support), self._carry_height(start, end, ball, kick_side)]
+        heights = sorted({h for h in heights if h > 0.0})
+        orders = [None, forward_first, not forward_first]
+        return [self._carry_path(start, end, h, order) for h in heights for order in orders]
+
+    def _carry_path(self, start: np.ndarray, end: np.ndarray, carry: float,
+                    forward_first: bool | None) -> CompositePath:
+        """The foot's path through the air between two sole positions (S, m), `carry` above the
+        start. Where the straight way passes the support foot's heel, the foot goes along x
+        first and sideways then (forward_first), or sideways first and along x then."""
+        top = max(start[2], end[2], min(start[2], end[2]) + carry)
+        lifted = np.array([start[0], start[1], top])
+        if forward_first is None:
+            return CompositePath([BezierCurve([start, lifted, np.append(end[:2], top), end])])
+        corner = (np.array([end[0], start[1], top]) if forward_first
+                  else np.array([start[0], end[1], top]))
+        if np.linalg.norm((corner - lifted)[:2]) < 1e-6 or np.linalg.norm((end - corner)[:2]) < 1e-6:
+            return CompositePath([BezierCurve([start, lifted, np.append(end[:2], top), end])])
+        first = BezierCurve([start, lifted, lifted + 0.5 * (corner - lifted), corner])
+        second = BezierCurve([corner, corner + 0.5 * (np.append(end[:2], top) - corner),
+                              np.append(end[:2], top), end])
+        return CompositePath([first, second])
 
     def _carry_height(self, home, first_sole, ball, kick_side) -> float:
         """Sole height needed to carry the foot over the ball on the way to the curve start."""
@@ -198,55 +224,88 @@ class KickPlanner:
             return 0.0
         return 2 * self.ball_radius + self.spec.planning.ball_clearance_m
 
-    def _toe_height(self, support: str, first_sole: np.ndarray) -> float:
-        """Sole height needed over the support foot when the curve starts near it."""
+    def _toe_height(self, support: str) -> float:
+        """Sole height that passes over the support foot's lowest block."""
         planning = self.spec.planning
-        support_outline = self.body.soles[support]
-        kick_outline = self.body.soles[other(support)] + first_sole[:2]
-        near = polygon_distance(kick_outline, support_outline) < 2 * planning.foot_clearance_m
         lowest = min(b.height for b in planning.support_foot_blocks)
-        return lowest + 2 * planning.foot_clearance_m if near else 0.0
+        return lowest + 2 * planning.foot_clearance_m
 
     # --- checking -------------------------------------------------------------------------
 
     def check_points(self, plan: KickPlan) -> list[np.ndarray]:
         """Kicking sole poses (4x4, S) along the whole single-support motion."""
-        n = self.spec.planning.path_check_points
-        ts = np.linspace(0.0, 1.0, n)
-        poses = []
-        poses = [plan.sole_on_raise_curve(t) for t in ts]
-        poses += [plan.sole_on_kick_curve(t) for t in ts]
-        poses += [plan.sole_on_return_curve(t) for t in ts]
-        return poses
+        ts = np.linspace(0.0, 1.0, self.spec.planning.path_check_points)
+        return ([plan.sole_on_raise_curve(t) for t in ts] + [plan.sole_on_kick_curve(t) for t in ts]
+                + [plan.sole_on_return_curve(t) for t in ts])
 
-    def _check(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray) -> str | None:
-        """None if every point is reachable with a nearly flat sole, balanced, and clear of the
-        support foot; else what is wrong."""
+    def _check_and_route(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray
+                         ) -> str | None:
+        """Check the kick curve, then pick the first raise and return routes that pass; None
+        when the whole single-support motion is feasible, else what is wrong."""
+        ts = np.linspace(0.0, 1.0, self.spec.planning.path_check_points)
+        kick_poses = [plan.sole_on_kick_curve(t) for t in ts]
+        problem, after_kick, clearance = self._check_poses(plan, kick_poses, pelvis, joints,
+                                                           on_kick_curve=True)
+        if problem is not None:
+            return f"kick curve: {problem}"
+        home, first = plan.raise_curve(0.0), plan.sole_on_kick_curve(0.0)[:3, 3]
+        last = plan.sole_on_kick_curve(1.0)[:3, 3]
+        above_home = plan.return_curve(1.0)
+        worst = clearance
+        for name, start, end, forward in (("raise", home, first, True), ("return", last, above_home, False)):
+            problem = None
+            for route in self._carry_routes(start, end, plan.ball, plan.kick, plan.support, forward):
+                setattr(plan, f"{name}_curve", route)
+                poses = [getattr(plan, f"sole_on_{name}_curve")(t) for t in ts]
+                problem, _, clearance = self._check_poses(plan, poses, pelvis, joints,
+                                                          on_kick_curve=False,
+                                                          ball_ahead=name == "raise")
+                if problem is None:
+                    worst = min(worst, clearance)
+                    break
+            if problem is not None:
+                return f"{name}: {problem}"
+        plan.check_margin_m = float(worst)
+        return None
+
+    def _check_poses(self, plan: KickPlan, poses: list[np.ndarray], pelvis: np.ndarray,
+                     joints: np.ndarray, on_kick_curve: bool, ball_ahead: bool = False
+                     ) -> tuple[str | None, np.ndarray, float]:
+        """(problem or None, the last pelvis, the least clearance) for kicking sole poses: each
+        must be reachable with the sole tilted at most the limit, and clear of the support foot."""
         p = self.spec.planning
         target = self.com_target(plan.support)
-        n = p.path_check_points
-        current = pelvis
-        worst_clearance = np.inf
-        for k, sole in enumerate(self.check_points(plan)):
-            on_kick_curve = n <= k < 2 * n
-            max_tilt = math.radians(p.max_sole_tilt_deg if on_kick_curve else p.max_carry_tilt_deg)
+        max_tilt = math.radians(p.max_sole_tilt_deg if on_kick_curve else p.max_carry_tilt_deg)
+        current, worst = pelvis, np.inf
+        for k, sole in enumerate(poses):
             posture = self.body.solve(plan.support, current, sole, joints, target,
                                       p.com_iterations, p.yaw_iterations,
                                       anchor=plan.strike_offset if on_kick_curve else None)
             current = posture.pelvis
             kick_solution = getattr(posture.legs, plan.kick)
             if not posture.reachable:
-                return f"point {k} is out of the leg's reach"
+                return f"point {k} is out of the leg's reach", current, worst
             if kick_solution.tilt_error_rad > max_tilt:
                 return (f"point {k} needs the sole tilted by "
-                        f"{math.degrees(kick_solution.tilt_error_rad):.1f} deg")
-            reached = self.body.reached_sole(kick_solution, posture.pelvis)
+                        f"{math.degrees(kick_solution.tilt_error_rad):.1f} deg", current, worst)
+            reached = self.body.reached_sole(kick_solution, current)
             clearance = self._feet_clearance(plan, reached)
-            worst_clearance = min(worst_clearance, clearance)
+            worst = min(worst, clearance)
             if clearance < p.foot_clearance_m:
-                return f"point {k} brings the feet within {1000 * clearance:.0f} mm"
-        plan.check_margin_m = float(worst_clearance)
-        return None
+                return f"point {k} brings the feet within {1000 * clearance:.0f} mm", current, worst
+            if ball_ahead and self._touches_ball(plan, reached):
+                return f"point {k} would touch the ball before the kick", current, worst
+        return None, current, worst
+
+    def _touches_ball(self, plan: KickPlan, sole: np.ndarray) -> bool:
+        """Whether the kicking foot (sole box, pose in S) comes within the clearance of the
+        ball, seen from above, while low enough to hit it."""
+        corners = self.body.soles[plan.kick]
+        low = (sole[:3, :3] @ np.array([corners[0, 0], corners[0, 1], 0.0]))[2] + sole[2, 3]
+        if min(low, sole[2, 3]) > 2 * self.ball_radius + self.spec.planning.ball_clearance_m:
+            return False
+        outline = (sole[:2, :2] @ corners.T).T + sole[:2, 3]
+        return -polygon_margin(plan.ball[:2], outline) < self.ball_radius + self.spec.planning.ball_clearance_m
 
     def _feet_clearance(self, plan: KickPlan, sole: np.ndarray) -> float:
         """Clearance (m) of the kicking sole (4x4 pose in S) from the support foot's blocks:

@@ -49,3 +49,25 @@ class BezierCurve:
     def length(self, samples: int = 200) -> float:
         points = self(np.linspace(0.0, 1.0, samples))
         return float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum())
+
+
+class CompositePath:
+    """Bézier curves joined end to end, run through by one parameter t in [0, 1]; each curve
+    gets a share of t proportional to its length."""
+
+    def __init__(self, curves: list[BezierCurve]) -> None:
+        if not curves:
+            raise ValueError("a composite path needs at least one curve")
+        self.curves = curves
+        lengths = np.array([max(c.length(), 1e-9) for c in curves])
+        self._breaks = np.concatenate([[0.0], np.cumsum(lengths) / lengths.sum()])
+
+    def __call__(self, t: float) -> np.ndarray:
+        t = min(max(float(t), 0.0), 1.0)
+        k = min(int(np.searchsorted(self._breaks, t, side="right")) - 1, len(self.curves) - 1)
+        span = self._breaks[k + 1] - self._breaks[k]
+        return self.curves[k]((t - self._breaks[k]) / span if span > 0 else 0.0)
+
+    @property
+    def points(self) -> np.ndarray:
+        return np.concatenate([c.points for c in self.curves])

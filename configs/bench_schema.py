@@ -1,0 +1,26 @@
+"""Schema of configs/kick_bench.yaml (the kick benchmarks' experiment design)."""
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field
+
+from configs.schema import Strict
+
+
+class SensitivitySpec(Strict):
+    direction_deg: float
+    x_range: tuple[float, float]
+    y_range: tuple[float, float]
+    step_m: float = Field(gt=0)
+    accurate_error_deg: float = Field(gt=0)
+    accurate_distance_fraction: float = Field(gt=0, le=1)
+
+
+class KickBenchSpec(Strict):
+    positions: dict[str, tuple[float, float]]
+    directions_deg: list[float] = Field(min_length=1)
+    trials: int = Field(ge=1)
+    ball_jitter_m: float = Field(ge=0)
+    foot: Literal["auto", "left", "right"]
+    sensitivity: SensitivitySpec

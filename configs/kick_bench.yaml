@@ -1,0 +1,24 @@
+# The paper's kick experiments (Table 3, Figs. 7 and 8), as benchmarks.
+# Ball positions in the robot's pelvis-ground frame (m; x forward, y left); the right foot
+# kicks. The robot stands with its soles centred at y = +-0.05 m and their fronts at x = 0.087 m.
+# The positions follow the paper's Fig. 6: #1 ahead-left of the kicking foot (between the
+# feet), #2 ahead of it, #3 ahead-right of it. They are 0.15 m ahead: far enough that the curve
+# can start behind the ball, near enough for the NAO's leg to reach through it (the ankle
+# reaches about 0.15 m ahead of the pelvis with the sole low; see `bench kick` notes).
+positions:
+  pos1: [0.15, -0.01]
+  pos2: [0.15, -0.05]
+  pos3: [0.15, -0.09]
+directions_deg: [-90, -45, 0, 45, 90]
+trials: 10
+ball_jitter_m: 0.01          # each trial's ball start moves by up to this much (uniform, x and y)
+foot: right
+# Fig. 8: one forward kick with fixed parameters over a grid of ball positions around the
+# kicking foot; x, y ranges (m, robot frame) and step.
+sensitivity:
+  direction_deg: 0
+  x_range: [0.10, 0.22]
+  y_range: [-0.12, 0.02]
+  step_m: 0.02
+  accurate_error_deg: 5.0
+  accurate_distance_fraction: 0.7   # of the nominal (the median distance over the grid's kicks)

@@ -1,0 +1,173 @@
+"""`bench kick`: the paper's Table 3 and Fig. 7 in the simulator, from noisy perception.
+
+Three ball positions (configs/kick_bench.yaml) x five directions x 10 trials, the right foot
+kicking from a free stance (no fixed base, no help). Each trial moves the ball start by up to
+`ball_jitter_m` and has its own seed for the sensor noise. Per cell, as in the paper: the mean
+and standard deviation of the rest positions, and the direction of the mean rest position.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+
+from configs import CONFIG_DIR, load
+from configs.bench_schema import KickBenchSpec
+from sim.benchmarks.paper import paper_results
+from sim.commands.common import add_common, positive_int, write_json
+from sim.kick_trial import KickTrial, run_kick_trial
+from sim.parallel import EXECUTORS, run_many
+
+BENCH_CONFIG = CONFIG_DIR / "kick_bench.yaml"
+MIN_KICK_DISTANCE_M = 0.3  # a trial whose ball moved less did not really kick
+
+
+def add_parser(subparsers) -> argparse.ArgumentParser:
+    parser = subparsers.add_parser("kick", help="Table 3 / Fig. 7: 3 positions x 5 directions",
+                                   description=__doc__)
+    add_bench_options(parser)
+    return parser
+
+
+def add_bench_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--trials", type=positive_int, help="trials per cell (default 10)")
+    parser.add_argument("--workers", type=positive_int, default=2, help="parallel simulations")
+    parser.add_argument("--executor", choices=EXECUTORS, default="local")
+    parser.add_argument("--params", type=Path, metavar="FILE", help="kick parameter file")
+    parser.add_argument("--bench-config", type=Path, default=BENCH_CONFIG, metavar="FILE")
+    add_common(parser, gui=False, plot=True)
+
+
+def trial_seed(seed: int, *indices: int) -> int:
+    return int(np.random.SeedSequence([seed, *indices]).generate_state(1)[0])
+
+
+def jobs_for(spec: KickBenchSpec, seed: int, trials: int, params: Path | None) -> list[dict]:
+    jobs = []
+    for p, (name, xy) in enumerate(spec.positions.items()):
+        for d, direction in enumerate(spec.directions_deg):
+            for k in range(trials):
+                s = trial_seed(seed, p, d, k)
+                jitter = np.random.default_rng(s).uniform(-1, 1, 2) * spec.ball_jitter_m
+                trial = KickTrial(ball_xy=tuple(np.add(xy, jitter)), direction_deg=direction,
+                                  foot=spec.foot, seed=s,
+                                  params_path=None if params is None else str(params))
+                jobs.append({"position": name, "trial": asdict(trial)})
+    return jobs
+
+
+def run_job(job: dict) -> dict:
+    result = run_kick_trial(KickTrial(**job["trial"]))
+    result["position"] = job["position"]
+    return result
+
+
+def cell_summary(results: list[dict]) -> dict:
+    """The paper's per-cell figures from the trials of one position and direction."""
+    direction = results[0]["direction_deg"]
+    kicked = [r for r in results if r["kicked"] and r["distance_m"] >= MIN_KICK_DISTANCE_M]
+    row = {"direction_deg": direction, "trials": len(results), "kicked_trials": len(kicked),
+           "falls": sum(r["fell"] for r in results),
+           "refusals": sorted({r["reason"] for r in results if r["reason"]})}
+    if kicked:
+        rest = 1000.0 * np.array([np.subtract(r["ball_rest_m"], r["ball_start_m"]) for r in kicked])
+        mean = rest.mean(axis=0)
+        resulting = math.degrees(math.atan2(mean[1], mean[0]))
+        row.update({
+            "mean_mm": np.round(mean, 1).tolist(), "std_mm": np.round(rest.std(axis=0), 1).tolist(),
+            "resulting_direction_deg": round(resulting, 2),
+            "error_deg": round((resulting - direction + 180) % 360 - 180, 2),
+            "mean_distance_m": round(float(np.linalg.norm(rest, axis=1).mean()) / 1000, 3),
+            "mean_contact_time_s": round(float(np.mean([r["contact_time_s"] for r in kicked])), 3),
+        })
+    return row
+
+
+def summarise(results: list[dict], spec: KickBenchSpec) -> dict:
+    cells = {}
+    for name in spec.positions:
+        for direction in spec.directions_deg:
+            trials = [r for r in results if r["position"] == name and r["direction_deg"] == direction]
+            cells.setdefault(name, {})[f"{direction:g}"] = cell_summary(trials)
+    kicked = [c for row in cells.values() for c in row.values() if c["kicked_trials"] == c["trials"]]
+    errors = [abs(c["error_deg"]) for c in kicked]
+    summary = {
+        "cells_kicked": len(kicked), "cells_total": sum(len(r) for r in cells.values()),
+        "mean_abs_error_deg": round(float(np.mean(errors)), 3) if errors else None,
+        "max_abs_error_deg": round(float(np.max(errors)), 3) if errors else None,
+        "falls": sum(c["falls"] for row in cells.values() for c in row.values()),
+        "mean_distance_m": (round(float(np.mean([c["mean_distance_m"] for c in kicked])), 3)
+                            if kicked else None),
+        "max_std_mm": (round(float(max(max(c["std_mm"]) for c in kicked)), 1) if kicked else None),
+        "max_contact_time_s": (round(float(max(c["mean_contact_time_s"] for c in kicked)), 3)
+                               if kicked else None),
+    }
+    return {"summary": summary, "cells": cells}
+
+
+def print_table(cells: dict) -> None:
+    paper = paper_results()["table3_kick_results"]["cells"]
+    print("Table 3: rest position of the ball (mean, std in mm) and resulting direction (deg);"
+          " the paper's in brackets")
+    for name, row in cells.items():
+        print(f"{name}:")
+        for key, c in row.items():
+            theirs = paper.get(name, {}).get(key)
+            ref = (f"[{theirs['mean_mm']} +- {theirs['std_mm']}, {theirs['direction_deg']:.2f}]"
+                   if theirs else "[paper: not kicked]")
+            if "mean_mm" in c:
+                mine = (f"{c['mean_mm']} +- {c['std_mm']}, {c['resulting_direction_deg']:.2f} deg "
+                        f"(error {c['error_deg']:+.2f}), {c['kicked_trials']}/{c['trials']} kicked")
+            else:
+                mine = f"not kicked: {'; '.join(c['refusals'])[:140]}"
+            print(f"  {key:>4} deg  {mine}  falls {c['falls']}  {ref}")
+
+
+def plot(results: list[dict], spec: KickBenchSpec, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(spec.positions), figsize=(5 * len(spec.positions), 5),
+                             squeeze=False)
+    for ax, name in zip(axes[0], spec.positions):
+        for direction in spec.directions_deg:
+            rest = np.array([np.subtract(r["ball_rest_m"], r["ball_start_m"]) for r in results
+                             if r["position"] == name and r["direction_deg"] == direction
+                             and r["kicked"]]).reshape(-1, 2)
+            ax.scatter(rest[:, 1], rest[:, 0], s=12, label=f"{direction:g} deg")
+            a = math.radians(direction)
+            ax.plot([0, -2 * math.sin(-a)], [0, 2 * math.cos(a)], lw=0.5, color="grey")
+        ax.set_title(f"{name}: ball rest points (robot frame)")
+        ax.set_xlabel("y (m, left)")
+        ax.set_ylabel("x (m, forward)")
+        ax.invert_xaxis()
+        ax.set_aspect("equal")
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    print(f"wrote {path}")
+
+
+def run(args: argparse.Namespace) -> int:
+    spec = load(KickBenchSpec, args.bench_config)
+    trials = args.trials or spec.trials
+    jobs = jobs_for(spec, args.seed, trials, args.params)
+    results = run_many(run_job, jobs, args.executor, args.workers, progress="kicks")
+    out = summarise(results, spec)
+    print_table(out["cells"])
+    s = out["summary"]
+    print(f"cells kicked {s['cells_kicked']}/{s['cells_total']}  mean |error| "
+          f"{s['mean_abs_error_deg']} deg  max {s['max_abs_error_deg']} deg  falls {s['falls']}  "
+          f"mean distance {s['mean_distance_m']} m  max std {s['max_std_mm']} mm  "
+          f"(paper: 13/15 cells, 1.04 deg mean, 1.88 deg max)")
+    if args.plot:
+        plot(results, spec, args.plot)
+    write_json(args.json, {"benchmark": "kick", "seed": args.seed, "trials_per_cell": trials,
+                           **out, "trials": results})
+    return 0
