@@ -120,6 +120,7 @@ class SimRobot:
                           orientation)
         self._target = np.array(joint_angles, dtype=float)
         self._prev_velocity = np.zeros(3)
+        self._gyro_sum, self._gyro_samples = np.zeros(3), 0
 
     def _reset_torso(self, torso_position: np.ndarray, orientation) -> None:
         rotation = quat_to_matrix(orientation)
@@ -196,16 +197,26 @@ class SimRobot:
         states = pb.getJointStates(self.id, self._joint_ids, physicsClientId=self.client)
         return np.array([s[0] for s in states]), np.array([s[1] for s in states])
 
+    def sample_gyro(self) -> None:
+        """Called after every physics step: the gyroscope integrates over the cycle."""
+        _, angular = pb.getBaseVelocity(self.id, physicsClientId=self.client)
+        self._gyro_sum += self.torso_pose().rotation.T @ np.array(angular)
+        self._gyro_samples += 1
+
     def imu(self, cycle_s: float) -> tuple[np.ndarray, np.ndarray]:
-        """Gyroscope (rad/s) and accelerometer (m/s^2, proper acceleration) in the torso frame.
-        The acceleration is the torso's velocity change over the last cycle."""
+        """Gyroscope (rad/s) and accelerometer (m/s^2, proper acceleration) in the torso frame,
+        both averaged over the last cycle: the rate over its physics steps, the acceleration
+        from the torso's velocity change."""
         velocity, angular = pb.getBaseVelocity(self.id, physicsClientId=self.client)
         rotation = self.torso_pose().rotation
         velocity = np.array(velocity)
         acceleration = (velocity - self._prev_velocity) / cycle_s
         self._prev_velocity = velocity
         gravity = np.array([0.0, 0.0, self.sim.physics.gravity])
-        return rotation.T @ np.array(angular), rotation.T @ (acceleration - gravity)
+        gyro = (self._gyro_sum / self._gyro_samples if self._gyro_samples
+                else rotation.T @ np.array(angular))
+        self._gyro_sum, self._gyro_samples = np.zeros(3), 0
+        return gyro, rotation.T @ (acceleration - gravity)
 
     def foot_forces(self) -> dict[str, FootForce]:
         """Normal contact force on each sole and its centre of pressure, in the sole frame.

@@ -177,6 +177,8 @@ class SimWorld:
             for robot in self.robots:
                 robot.apply_motors()
             pb.stepSimulation(physicsClientId=self.client)
+            for robot in self.robots:
+                robot.sample_gyro()
             for watch in self._watches:
                 if watch.first_time_s is None and pb.getContactPoints(
                         watch.body_a, watch.body_b, physicsClientId=self.client):
