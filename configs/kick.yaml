@@ -69,9 +69,10 @@ planning:
   yaw_iterations: 6
 
 # Kick power: a requested distance picks the Kick phase's duration and the curve lengths by
-# linear interpolation in this table (measured with `run_agent.py bench kick-power`).
+# linear interpolation in this table (fitted by `run_agent.py bench kick-power --calibrate`,
+# seed 0, 4 kicks per duration, from position #2 toward 0 deg).
 power:
-  - {distance_m: 0.5, duration_s: 0.45, a: 0.06, b: 0.04}
-  - {distance_m: 1.0, duration_s: 0.25, a: 0.08, b: 0.05}
-  - {distance_m: 1.5, duration_s: 0.18, a: 0.09, b: 0.06}
-  - {distance_m: 2.0, duration_s: 0.14, a: 0.10, b: 0.06}
+  - {distance_m: 0.5, duration_s: 0.79, a: 0.08, b: 0.05}
+  - {distance_m: 1.0, duration_s: 0.345, a: 0.08, b: 0.05}
+  - {distance_m: 1.5, duration_s: 0.231, a: 0.08, b: 0.05}
+  - {distance_m: 2.0, duration_s: 0.14, a: 0.08, b: 0.05}

@@ -84,14 +84,14 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         if not rolling_started and decision._seen_since is not None:
             world.place_ball(world.ball_position()[:2], velocity_world)  # roll once it is seen
             rolling_started = True
+        if trace:
+            trace_rows.append(_trace_row(world, robot))
         simulation.step()
         if recorder is not None:
             recorder.maybe_capture()
         if decision.kick_time_s is not None and kicked_at is None:
             kicked_at = decision.kick_time_s
             estimate_error = _estimate_error(agent, robot, world)
-        if trace:
-            trace_rows.append(_trace_row(world, robot))
         kick = agent.behaviors.behaviors["kick"]
         finished = kicked_at is not None and (kick.done() or kick.log.refused)
         speed = float(np.linalg.norm(world.ball_velocity()[:2]))
@@ -112,6 +112,9 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     result["ball_estimate_error_m"] = estimate_error
     if trace:
         result["trace"] = trace_rows
+        result["planned_strike"] = [(t, p.tolist()) for t, p in kick.log.planned_strike]
+        result["strike_offset_m"] = None if kick.log.plan is None else kick.log.plan.strike_offset.tolist()
+        result["support"] = None if kick.log.plan is None else kick.log.plan.support
     simulation.close()
     return result
 
@@ -129,9 +132,17 @@ def _estimate_error(agent, robot, world) -> float | None:
 
 
 def _trace_row(world, robot) -> dict:
-    sole = robot.link_pose("r_sole")
+    """Ground truth of one cycle: each sole's pose in the other sole's frame (4x4), the ball."""
+    left, right = robot.link_pose("l_sole"), robot.link_pose("r_sole")
+
+    def relative(a, b):
+        m = np.eye(4)
+        m[:3, :3] = a.rotation.T @ b.rotation
+        m[:3, 3] = a.to_local(b.position)
+        return m.tolist()
+
     return {"t": world.time_s, "ball": world.ball_position().tolist(),
-            "r_sole": sole.position.tolist(), "l_sole": robot.link_pose("l_sole").position.tolist(),
+            "right_in_left": relative(left, right), "left_in_right": relative(right, left),
             "tilt_deg": math.degrees(robot.torso_tilt())}
 
 

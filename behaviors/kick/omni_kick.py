@@ -50,7 +50,7 @@ class KickLog:
     replans: int = 0
     phases: list[tuple[float, str]] = field(default_factory=list)
     margins: list[tuple[float, float]] = field(default_factory=list)  # (time s, margin m)
-    planned_strike: list[np.ndarray] = field(default_factory=list)  # S frame, Kick phase
+    planned_strike: list[tuple[float, np.ndarray]] = field(default_factory=list)  # (t, S frame)
     plan: KickPlan | None = None
 
 
@@ -187,6 +187,8 @@ class OmniKick(Behavior):
             return self.start_joints.copy()
         if self.phase == Phase.KICK:
             self._correct_yaw(world)
+            self.log.planned_strike.append((world.time_s, self.plan.kick_curve(
+                time_law(self.spec.time_law, s))))
         if self.phase in SINGLE_SUPPORT:  # lead the lagging servos along the fast motions
             s += self.spec.phases.command_lead_s / self._duration(self.phase)
         posture = self._posture(min(s, 1.0))
@@ -209,7 +211,6 @@ class OmniKick(Behavior):
             sole, anchor = plan.sole_on_kick_curve(t), plan.strike_offset
             sole = sole.copy()
             sole[:3, :3] = sole[:3, :3] @ rot_z(self._yaw_correction)
-            self.log.planned_strike.append(plan.kick_curve(t))
         elif self.phase == Phase.RETURN:
             sole, anchor = plan.sole_on_return_curve(time_law("smoothstep", s)), None
         else:  # UnRaise: foot down, CoM back between the feet

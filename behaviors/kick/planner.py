@@ -298,14 +298,14 @@ class KickPlanner:
         return None, current, worst
 
     def _touches_ball(self, plan: KickPlan, sole: np.ndarray) -> bool:
-        """Whether the kicking foot (sole box, pose in S) comes within the clearance of the
-        ball, seen from above, while low enough to hit it."""
+        """Whether the kicking foot (sole box, pose in S) comes within the foot clearance of the
+        ball, seen from above, while not `ball_clearance_m` above it."""
         corners = self.body.soles[plan.kick]
         low = (sole[:3, :3] @ np.array([corners[0, 0], corners[0, 1], 0.0]))[2] + sole[2, 3]
         if min(low, sole[2, 3]) > 2 * self.ball_radius + self.spec.planning.ball_clearance_m:
             return False
         outline = (sole[:2, :2] @ corners.T).T + sole[:2, 3]
-        return -polygon_margin(plan.ball[:2], outline) < self.ball_radius + self.spec.planning.ball_clearance_m
+        return -polygon_margin(plan.ball[:2], outline) < self.ball_radius + self.spec.planning.foot_clearance_m
 
     def _feet_clearance(self, plan: KickPlan, sole: np.ndarray) -> float:
         """Clearance (m) of the kicking sole (4x4 pose in S) from the support foot's blocks:

@@ -1,0 +1,110 @@
+"""`bench kick-power`: requested kick distances against the distances reached.
+
+Requested distances (default 0.5, 1.0, 1.5, 2.0 m) from position #2 toward 0 deg, several
+trials each; the table in configs/kick.yaml maps a distance to the Kick phase's duration and
+the curve lengths. With --calibrate the duration is swept instead, the distance measured for
+each, and a new power table fitted (monotone interpolation) and written with --out FILE as a
+complete kick parameter file.
+"""
+from __future__ import annotations
+
+import argparse
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from configs import CONFIG_DIR, load
+from configs.bench_schema import KickBenchSpec
+from configs.kick_schema import KickSpec, PowerPoint
+from sim.benchmarks.kick import BENCH_CONFIG, trial_seed
+from sim.commands.common import add_common, positive_int, write_json
+from sim.kick_trial import KickTrial, run_kick_trial
+from sim.parallel import EXECUTORS, run_many
+
+DISTANCES_M = (0.5, 1.0, 1.5, 2.0)
+SWEEP_DURATIONS_S = (0.14, 0.18, 0.22, 0.26, 0.32, 0.4, 0.5, 0.65, 0.85, 1.1)
+TOLERANCE = 0.2  # the issue's bar: within 20 %
+
+
+def add_parser(subparsers) -> argparse.ArgumentParser:
+    parser = subparsers.add_parser("kick-power", help="requested vs reached kick distances",
+                                   description=__doc__)
+    parser.add_argument("--trials", type=positive_int, default=5)
+    parser.add_argument("--workers", type=positive_int, default=2)
+    parser.add_argument("--executor", choices=EXECUTORS, default="local")
+    parser.add_argument("--calibrate", action="store_true", help="sweep durations, fit a table")
+    parser.add_argument("--out", type=Path, metavar="FILE", help="with --calibrate: write params")
+    parser.add_argument("--params", type=Path, metavar="FILE", help="kick parameter file")
+    add_common(parser, gui=False)
+    return parser
+
+
+def run_job(trial: dict) -> dict:
+    return run_kick_trial(KickTrial(**trial))
+
+
+def _trials(ball, seed, count, tag, **kwargs) -> list[dict]:
+    return [asdict(KickTrial(ball_xy=ball, direction_deg=0.0, foot="right",
+                             seed=trial_seed(seed, tag, k), **kwargs)) for k in range(count)]
+
+
+def measure(args, ball) -> dict:
+    params = str(args.params) if args.params else None
+    jobs = [job for d in DISTANCES_M
+            for job in _trials(ball, args.seed, args.trials, int(100 * d), distance_m=d,
+                               params_path=params)]
+    results = run_many(run_job, jobs, args.executor, args.workers, progress="kicks")
+    rows = []
+    for d in DISTANCES_M:
+        reached = [r["distance_m"] for r in results if r["distance_request_m"] == d and r["kicked"]]
+        mean = float(np.mean(reached)) if reached else 0.0
+        rows.append({"requested_m": d, "mean_m": round(mean, 3),
+                     "std_m": round(float(np.std(reached)), 3) if reached else None,
+                     "kicked": len(reached), "trials": args.trials,
+                     "relative_error": round((mean - d) / d, 3),
+                     "falls": sum(r["fell"] for r in results if r["distance_request_m"] == d)})
+    print(f"{'requested (m)':>13}  {'reached (m)':>11}  {'std':>5}  {'error':>6}  kicked  falls")
+    for row in rows:
+        print(f"{row['requested_m']:>13.2f}  {row['mean_m']:>11.2f}  {row['std_m'] or 0:>5.2f}  "
+              f"{100 * row['relative_error']:>+5.0f}%  {row['kicked']}/{row['trials']}  {row['falls']}")
+    within = all(abs(r["relative_error"]) <= TOLERANCE for r in rows)
+    print(f"all within {TOLERANCE:.0%}: {'yes' if within else 'no'}")
+    return {"rows": rows, "all_within_20_percent": within}
+
+
+def calibrate(args, ball) -> dict:
+    base = load(KickSpec, args.params or CONFIG_DIR / "kick.yaml")
+    jobs = []
+    for k, duration in enumerate(SWEEP_DURATIONS_S):
+        spec = base.model_copy(update={"table1": base.table1.model_copy(update={"duration_s": duration})})
+        path = Path(f"/tmp/kick_sweep_{k}_{args.seed}.yaml")
+        path.write_text(yaml.safe_dump(spec.model_dump(mode="json"), sort_keys=False))
+        jobs += _trials(ball, args.seed, args.trials, 1000 + k, params_path=str(path))
+    results = run_many(run_job, jobs, args.executor, args.workers, progress="sweep")
+    sweep = []
+    for k, duration in enumerate(SWEEP_DURATIONS_S):
+        reached = [r["distance_m"] for r in results[k * args.trials:(k + 1) * args.trials]
+                   if r["kicked"]]
+        sweep.append((duration, float(np.mean(reached)) if reached else 0.0))
+        print(f"duration {duration:.2f} s -> {sweep[-1][1]:.2f} m ({len(reached)}/{args.trials} kicked)")
+    durations, distances = np.array(sweep).T
+    order = np.argsort(distances)
+    table = [PowerPoint(distance_m=d, a=base.table1.a, b=base.table1.b,
+                        duration_s=round(float(np.interp(d, distances[order], durations[order])), 3))
+             for d in DISTANCES_M]
+    print("fitted power table:", table)
+    if args.out:
+        spec = base.model_copy(update={"power": table})
+        args.out.write_text(yaml.safe_dump(spec.model_dump(mode="json"), sort_keys=False))
+        print(f"wrote {args.out}")
+    return {"sweep": [{"duration_s": d, "mean_distance_m": round(m, 3)} for d, m in sweep],
+            "power_table": [p.model_dump() for p in table]}
+
+
+def run(args: argparse.Namespace) -> int:
+    ball = tuple(load(KickBenchSpec, BENCH_CONFIG).positions["pos2"])
+    out = calibrate(args, ball) if args.calibrate else measure(args, ball)
+    write_json(args.json, {"benchmark": "kick-power", "seed": args.seed, **out})
+    return 0
