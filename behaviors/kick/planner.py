@@ -159,7 +159,7 @@ class KickPlanner:
 
     def _refuse_early(self, support: str, ball: np.ndarray) -> Refusal | None:
         polygon = self.body.soles[support]
-        if polygon_margin(ball[:2], polygon) > -self.ball_radius:
+        if polygon_margin(ball[:2], polygon) > -(self.ball_radius + self.spec.planning.foot_clearance_m):
             return Refusal("the ball is at the support foot")
         distance = float(np.linalg.norm(ball[:2] - polygon.mean(axis=0)))
         if distance > self.spec.planning.max_reach_m:

@@ -60,6 +60,11 @@ def polygon_margin(point, polygon: np.ndarray) -> float:
     return -float(np.linalg.norm(nearest - p, axis=1).min())
 
 
+def _turn(a, b, c) -> float:
+    """z of (b - a) x (c - a): positive for a left (counter-clockwise) turn."""
+    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+
+
 def convex_hull(points: np.ndarray) -> np.ndarray:
     """Counter-clockwise convex hull of (N, 2) points (Andrew's monotone chain)."""
     pts = sorted(map(tuple, np.asarray(points, dtype=float)))
@@ -69,8 +74,7 @@ def convex_hull(points: np.ndarray) -> np.ndarray:
     def half(sequence):
         chain = []
         for p in sequence:
-            while len(chain) >= 2 and np.cross(np.subtract(chain[-1], chain[-2]),
-                                               np.subtract(p, chain[-2])) <= 0:
+            while len(chain) >= 2 and _turn(chain[-2], chain[-1], p) <= 0:
                 chain.pop()
             chain.append(p)
         return chain[:-1]

@@ -1,0 +1,157 @@
+"""The omnidirectional kick: Path Planning geometry, the kick's whole-body kinematics, the
+planner's choices and refusals, the phases' time laws, kick power, and kicks in the simulator."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from behaviors.kick.body import KickBody, rot_z, transform, yaw_of
+from behaviors.kick.phases import ORDER, Phase, inverse_time_law, next_phase, time_law
+from behaviors.kick.planner import KickPlanner, Refusal, kick_curve, polygon_distance, strike_point
+from behaviors.kick.power import table1_for_distance
+from configs import CONFIG_DIR, load
+from configs.kick_schema import KickSpec
+
+BALL_RADIUS = 0.042
+
+
+@pytest.fixture(scope="module")
+def spec() -> KickSpec:
+    return load(KickSpec, CONFIG_DIR / "kick.yaml")
+
+
+@pytest.fixture(scope="module")
+def body() -> KickBody:
+    return KickBody()
+
+
+@pytest.fixture(scope="module")
+def lean(body, spec, stand_angles):
+    """The support-frame state after the Lean phase, left foot supporting."""
+    pelvis, home = body.frames_from_joints("left", stand_angles)
+    pelvis[2, 3] = spec.phases.pelvis_height_m
+    planner = KickPlanner(spec, body, BALL_RADIUS)
+    posture = body.solve("left", pelvis, home, stand_angles, planner.com_target("left"))
+    return planner, posture, home
+
+
+def test_strike_point_picks_the_face_of_the_foot(body):
+    sole = body.soles["right"]
+    front, left, heel = (strike_point(sole, math.radians(a), 0.01) for a in (0, 90, 180))
+    assert front[0] == pytest.approx(sole[:, 0].max()) and front[2] == 0.01
+    assert left[1] == pytest.approx(sole[:, 1].max())
+    assert heel[0] == pytest.approx(sole[:, 0].min())
+    assert front[1] == pytest.approx(sole[:, 1].mean())
+
+
+def test_kick_curve_runs_from_a_behind_the_ball_to_b_past_it(spec):
+    ball = np.array([0.2, -0.1, BALL_RADIUS])
+    direction = math.radians(30)
+    curve, contact = kick_curve(ball, direction, spec.table1, 3, BALL_RADIUS)
+    d = np.array([math.cos(direction), math.sin(direction)])
+    start, end = curve(0.0), curve(1.0)
+    assert start[:2] == pytest.approx(ball[:2] - (BALL_RADIUS + spec.table1.a) * d)
+    assert end[:2] == pytest.approx(ball[:2] + (spec.table1.b - BALL_RADIUS) * d)
+    assert (start[2], end[2]) == pytest.approx((spec.table1.hP0, spec.table1.hP3))
+    touching = curve(contact)[:2]  # the striking point meets the ball's near surface
+    assert np.linalg.norm(touching - ball[:2]) == pytest.approx(BALL_RADIUS, abs=1e-9)
+
+
+def test_time_laws_and_phase_order():
+    for law in ("linear", "smoothstep", "minimum_jerk"):
+        assert time_law(law, 0.0) == 0.0 and time_law(law, 1.0) == pytest.approx(1.0)
+        assert time_law(law, inverse_time_law(law, 0.3)) == pytest.approx(0.3, abs=1e-6)
+    assert [p.value for p in ORDER] == ["Lean", "Raise", "Kick", "Return", "UnRaise", "Done"]
+    assert next_phase(Phase.KICK) == Phase.RETURN and next_phase(Phase.DONE) == Phase.DONE
+    with pytest.raises(ValueError):
+        time_law("cubic", 0.5)
+
+
+def test_kick_power_interpolates_the_calibration(spec):
+    lo, hi = spec.power[0], spec.power[1]
+    middle = table1_for_distance(spec.table1, spec.power, (lo.distance_m + hi.distance_m) / 2)
+    assert middle.duration_s == pytest.approx((lo.duration_s + hi.duration_s) / 2)
+    assert table1_for_distance(spec.table1, spec.power, 99.0).duration_s == spec.power[-1].duration_s
+    for bad in (0.0, -1.0, float("nan")):
+        with pytest.raises(ValueError, match="positive number of metres"):
+            table1_for_distance(spec.table1, spec.power, bad)
+
+
+def test_polygon_distance():
+    square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    assert polygon_distance(square + [2.0, 0.0], square) == pytest.approx(1.0)
+    assert polygon_distance(square + [0.5, 0.0], square) == pytest.approx(-0.5)
+    cross = np.array([[0.4, -1.0], [0.6, -1.0], [0.6, 2.0], [0.4, 2.0]])  # no corner inside
+    assert polygon_distance(cross, square) < 0
+
+
+def test_lean_puts_the_com_over_the_support_sole(lean, body):
+    planner, posture, home = lean
+    assert posture.reachable
+    assert body.com_xy(posture.joints, posture.pelvis) == pytest.approx(planner.com_target("left"), abs=1e-3)
+    assert abs(posture.legs.left.yaw_error_rad) < 2e-3  # the pelvis yaw is consistent
+
+
+def test_turned_kicking_foot_turns_the_pelvis_about_the_support_foot(lean, body):
+    """The shared HipYawPitch: a turned kicking foot needs a HipYawPitch that turns the support
+    leg as well; the pelvis turns so that the support foot stays as it is on the ground."""
+    planner, posture, home = lean
+    turned = transform(rot_z(math.radians(-30)), home[:3, 3] + [0.03, 0.0, 0.04])
+    p = body.solve("left", posture.pelvis, turned, posture.joints, planner.com_target("left"),
+                   4, 6)
+    assert p.reachable and abs(p.legs.left.yaw_error_rad) < 2e-3
+    reached = body.reached_sole(p.legs.right, p.pelvis)
+    assert math.degrees(yaw_of(reached)) == pytest.approx(-30, abs=0.5)
+    assert abs(math.degrees(yaw_of(p.pelvis))) > 5  # the pelvis took part of the turn
+
+
+def test_anchor_keeps_the_striking_point_on_its_path_when_the_sole_tilts(lean, body, spec):
+    planner, posture, home = lean
+    offset = strike_point(body.soles["right"], 0.0, body.sole_thickness / 2)
+    far_out = transform(np.eye(3), [0.05, -0.17, 0.035])  # flat is out of reach here
+    p = body.solve("left", posture.pelvis, far_out, posture.joints, planner.com_target("left"),
+                   4, 6, anchor=offset)
+    reached = body.reached_sole(p.legs.right, p.pelvis)
+    assert p.legs.right.tilt_error_rad > math.radians(1)
+    assert (reached @ np.append(offset, 1))[:3] == pytest.approx((far_out @ np.append(offset, 1))[:3], abs=1e-3)
+
+
+def test_planner_kicks_forward_with_the_front_of_the_foot(lean, spec):
+    planner, posture, home = lean
+    ball = np.array([0.16, -0.10, BALL_RADIUS])
+    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, 0.0, spec.table1)
+    assert not isinstance(plan, Refusal), plan
+    assert plan.foot_orientation == 0.0 and plan.kick == "right"
+    assert plan.check_margin_m >= spec.planning.foot_clearance_m
+
+
+def test_planner_refuses_with_reasons(lean, spec):
+    planner, posture, home = lean
+    at_support = planner.plan("left", posture.pelvis, home, posture.joints,
+                              np.array([0.02, 0.0, BALL_RADIUS]), 0.0, spec.table1)
+    assert isinstance(at_support, Refusal) and "support foot" in at_support.reason
+    far = planner.plan("left", posture.pelvis, home, posture.joints,
+                       np.array([0.8, -0.1, BALL_RADIUS]), 0.0, spec.table1)
+    assert isinstance(far, Refusal) and "out of reach" in far.reason
+
+
+@pytest.mark.slow
+def test_a_forward_kick_in_the_simulator_from_noisy_perception():
+    from sim.kick_trial import KickTrial, run_kick_trial
+
+    result = run_kick_trial(KickTrial(ball_xy=(0.16, -0.05), direction_deg=0.0, seed=1))
+    assert result["kicked"] and not result["fell"]
+    assert abs(result["error_deg"]) < 3.0
+    assert result["distance_m"] > 0.8
+    assert result["contact_time_s"] < 1.5
+
+
+@pytest.mark.slow
+def test_a_ball_out_of_reach_is_refused_and_the_robot_stands():
+    from sim.kick_trial import KickTrial, run_kick_trial
+
+    result = run_kick_trial(KickTrial(ball_xy=(0.6, 0.0), direction_deg=0.0, seed=2))
+    assert not result["kicked"] and "out of reach" in result["reason"]
+    assert result["distance_m"] < 0.01 and not result["fell"]
