@@ -21,7 +21,7 @@ time_law: smoothstep    # how the curve parameter runs in time during the Kick p
 phases:
   lean_s: 0.7           # shift the CoM over the support foot
   raise_s: 0.35         # lift the kicking foot to the curve start
-  return_s: 0.35        # back above its place, not touching the ground
+  return_s: 0.6        # back above its place, not touching the ground
   unraise_s: 0.7        # foot down, CoM back between the feet
   lift_height_m: 0.04
   pelvis_height_m: 0.21 # above the support sole in single support (stand: 0.229): more reach
@@ -33,12 +33,12 @@ phases:
 # required_margin_m inside the support sole, the support-side arm opens by arm_step_deg per
 # cycle up to arm_max_deg, then the support hip and ankle roll tilt by tilt_step_deg per cycle.
 stability:
-  required_margin_m: 0.015
-  release_margin_m: 0.025
-  arm_step_deg: 2.0
+  required_margin_m: 0.02
+  release_margin_m: 0.03
+  arm_step_deg: 5.0
   arm_max_deg: 45.0
-  tilt_step_deg: 0.2
-  tilt_max_deg: 4.0
+  tilt_step_deg: 1.0
+  tilt_max_deg: 10.0
   release_fraction: 0.05
 
 planning:
