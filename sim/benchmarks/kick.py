@@ -19,7 +19,7 @@ from configs.bench_schema import KickBenchSpec
 from sim.benchmarks.paper import paper_results
 from sim.commands.common import add_common, positive_int, write_json
 from sim.kick_trial import KickTrial, run_kick_trial
-from sim.parallel import EXECUTORS, run_many
+from sim.parallel import run_many
 
 BENCH_CONFIG = CONFIG_DIR / "kick_bench.yaml"
 MIN_KICK_DISTANCE_M = 0.3  # a trial whose ball moved less did not really kick
@@ -35,7 +35,6 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
 def add_bench_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--trials", type=positive_int, help="trials per cell (default 10)")
     parser.add_argument("--workers", type=positive_int, default=2, help="parallel simulations")
-    parser.add_argument("--executor", choices=EXECUTORS, default="local")
     parser.add_argument("--params", type=Path, metavar="FILE", help="kick parameter file")
     parser.add_argument("--bench-config", type=Path, default=BENCH_CONFIG, metavar="FILE")
     add_common(parser, gui=False, plot=True)
@@ -158,7 +157,7 @@ def run(args: argparse.Namespace) -> int:
     spec = load(KickBenchSpec, args.bench_config)
     trials = args.trials or spec.trials
     jobs = jobs_for(spec, args.seed, trials, args.params)
-    results = run_many(run_job, jobs, args.executor, args.workers, progress="kicks")
+    results = run_many(run_job, jobs, args.workers, progress="kicks")
     out = summarise(results, spec)
     print_table(out["cells"])
     s = out["summary"]

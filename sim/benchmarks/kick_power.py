@@ -21,7 +21,7 @@ from configs.kick_schema import KickSpec, PowerPoint
 from sim.benchmarks.kick import BENCH_CONFIG, trial_seed
 from sim.commands.common import add_common, positive_int, write_json
 from sim.kick_trial import KickTrial, run_kick_trial
-from sim.parallel import EXECUTORS, run_many
+from sim.parallel import run_many
 
 DISTANCES_M = (0.5, 1.0, 1.5, 2.0)
 SWEEP_DURATIONS_S = (0.14, 0.18, 0.22, 0.26, 0.32, 0.4, 0.5, 0.65, 0.85, 1.1)
@@ -33,7 +33,6 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
                                    description=__doc__)
     parser.add_argument("--trials", type=positive_int, default=5)
     parser.add_argument("--workers", type=positive_int, default=2)
-    parser.add_argument("--executor", choices=EXECUTORS, default="local")
     parser.add_argument("--calibrate", action="store_true", help="sweep durations, fit a table")
     parser.add_argument("--out", type=Path, metavar="FILE", help="with --calibrate: write params")
     parser.add_argument("--params", type=Path, metavar="FILE", help="kick parameter file")
@@ -55,7 +54,7 @@ def measure(args, ball) -> dict:
     jobs = [job for d in DISTANCES_M
             for job in _trials(ball, args.seed, args.trials, int(100 * d), distance_m=d,
                                params_path=params)]
-    results = run_many(run_job, jobs, args.executor, args.workers, progress="kicks")
+    results = run_many(run_job, jobs, args.workers, progress="kicks")
     rows = []
     for d in DISTANCES_M:
         reached = [r["distance_m"] for r in results if r["distance_request_m"] == d and r["kicked"]]
@@ -82,7 +81,7 @@ def calibrate(args, ball) -> dict:
         path = Path(f"/tmp/kick_sweep_{k}_{args.seed}.yaml")
         path.write_text(yaml.safe_dump(spec.model_dump(mode="json"), sort_keys=False))
         jobs += _trials(ball, args.seed, args.trials, 1000 + k, params_path=str(path))
-    results = run_many(run_job, jobs, args.executor, args.workers, progress="sweep")
+    results = run_many(run_job, jobs, args.workers, progress="sweep")
     sweep = []
     for k, duration in enumerate(SWEEP_DURATIONS_S):
         reached = [r["distance_m"] for r in results[k * args.trials:(k + 1) * args.trials]

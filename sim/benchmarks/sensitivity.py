@@ -22,14 +22,13 @@ from configs.kick_schema import KickSpec
 from sim.benchmarks.kick import BENCH_CONFIG, MIN_KICK_DISTANCE_M, trial_seed
 from sim.commands.common import add_common, positive_int, write_json
 from sim.kick_trial import KickTrial, run_kick_trial
-from sim.parallel import EXECUTORS, run_many
+from sim.parallel import run_many
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
     parser = subparsers.add_parser("sensitivity", help="Fig. 8: one kick over a grid of ball positions",
                                    description=__doc__)
     parser.add_argument("--workers", type=positive_int, default=2)
-    parser.add_argument("--executor", choices=EXECUTORS, default="local")
     parser.add_argument("--bench-config", type=Path, default=BENCH_CONFIG, metavar="FILE")
     add_common(parser, gui=False, plot=True)
     return parser
@@ -60,7 +59,7 @@ def run(args: argparse.Namespace) -> int:
     jobs = [asdict(KickTrial(ball_xy=xy, direction_deg=s.direction_deg, foot=bench.foot,
                              seed=trial_seed(args.seed, i), params_path=str(params)))
             for i, xy in enumerate(grid)]
-    results = run_many(run_job, jobs, args.executor, args.workers, progress="grid")
+    results = run_many(run_job, jobs, args.workers, progress="grid")
     nominal, results = results[-1], results[:-1]
     nominal_distance = nominal["distance_m"]
     distance = np.full((len(xs), len(ys)), np.nan)
