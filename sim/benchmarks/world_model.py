@@ -27,7 +27,7 @@ from agent.interface import JOINT_NAMES
 from behaviors.stand import Stand
 from configs import load, preset_path
 from configs.schema import FieldSpec, SimSpec
-from sim.commands.common import add_common, positive_float, write_json
+from sim.commands.common import add_common, non_negative_int, positive_float, write_json
 from sim.match import SIM_CONFIG, load_agent_config
 from sim.nao_urdf import load_body
 from sim.referee import Referee
@@ -46,14 +46,6 @@ ROLL_SPEEDS = (0.3, 0.8, 1.5, 2.5, 4.0, 6.0)
 TABLE_KNOTS = (0.0, 0.05, 0.1, 0.2, 0.3, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0)
 
 
-def non_negative_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"expected a number of at least 0, got {value}")
-    return value
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
