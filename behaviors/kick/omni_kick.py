@@ -266,48 +266,31 @@ class OmniKick(Behavior):
     # --- replanning -----------------------------------------------------------------------
 
     def _follow_the_ball(self, world: "WorldModel") -> None:
-        """Replan when the ball's predicted contact position moved; abort if it cannot be
-        reached any more (Lean: straight to UnRaise; Raise: Return first)."""
+        """During Lean, replan when the ball's predicted contact position moved; abort (foot
+        still on the ground: straight to UnRaise) if it cannot be reached any more. Once the
+        foot is off the ground the plan holds: the swing is too short to change course."""
         if not world.ball.known:
             return
         predicted = self._ball_in_s(world, self._time_to_contact())
         moved = float(np.linalg.norm(predicted[:2] - self.plan.ball[:2]))
         if moved < self.spec.planning.replan_threshold_m:
             return
-        start_sole = self.home if self.phase == Phase.LEAN else self._current_sole()
-        plan = self.planner.plan(self.support, self._last_or_lean_pelvis(), start_sole,
-                                 self.lean.joints, predicted, self._direction_in_s(), self.table1)
+        plan = self.planner.plan(self.support, self.lean.pelvis, self.home, self.lean.joints,
+                                 predicted, self._direction_in_s(), self.table1)
         if isinstance(plan, Refusal):
             self._abort(f"the ball moved {100 * moved:.0f} cm and is out of reach: {plan.reason}",
                         world.time_s)
             return
-        if self.phase == Phase.RAISE:  # carry on from where the foot is, over the new curve
-            self._enter(Phase.RAISE, world.time_s)
         self.plan = self.log.plan = plan
         self.log.replans += 1
 
-    def _current_sole(self) -> np.ndarray:
-        s = (self._time_s - self._phase_start) / self._duration(Phase.RAISE)
-        return self.plan.sole_on_raise_curve(time_law("smoothstep", s))
-
-    def _last_or_lean_pelvis(self) -> np.ndarray:
-        return self._last_pelvis if self._last_pelvis is not None else self.lean.pelvis
-
     def _abort(self, reason: str, time_s: float) -> None:
+        """Leave the Lean phase for UnRaise from where the pelvis is, the foot staying home."""
         self.log.aborted = reason
-        if self.phase == Phase.LEAN:
-            self._last_pelvis = self._blend(self.pelvis_start, self.lean.pelvis, minimum_jerk(
-                (time_s - self._phase_start) / self._duration(Phase.LEAN)))
-            self.plan.return_curve = CompositePath([BezierCurve([self.home[:3, 3]] * 4)])
-            self._enter(Phase.UNRAISE, time_s)
-        else:
-            sole = self._current_sole()[:3, 3]
-            above = self.home[:3, 3] + [0, 0, self.spec.phases.lift_height_m]
-            self.plan.return_curve = CompositePath([BezierCurve(
-                [sole, sole + [0, 0, 0.02], above + [0, 0, 0.02], above])])
-            self.plan.foot_yaw = yaw_of(self.plan.sole_on_raise_curve(
-                time_law("smoothstep", (time_s - self._phase_start) / self._duration(Phase.RAISE))))
-            self._enter(Phase.RETURN, time_s)
+        self._last_pelvis = self._blend(self.pelvis_start, self.lean.pelvis, minimum_jerk(
+            (time_s - self._phase_start) / self._duration(Phase.LEAN)))
+        self.plan.return_curve = CompositePath([BezierCurve([self.home[:3, 3]] * 4)])
+        self._enter(Phase.UNRAISE, time_s)
 
     # --- behavior interface ---------------------------------------------------------------
 
