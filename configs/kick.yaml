@@ -64,6 +64,7 @@ planning:
   max_reach_m: 0.35           # balls farther than this from the support sole are refused
   replan_threshold_m: 0.03    # during Lean; once the foot is off the ground the plan holds
   max_ball_speed_mps: 0.6
+  rest_speed_mps: 0.05        # below this the estimate's velocity is noise: no prediction
   com_offset_m: [0.0, -0.01]    # where the CoM is kept: from the support sole's centre (y mirrored for the right foot)
   com_iterations: 4
   yaw_iterations: 6

@@ -60,6 +60,7 @@ class PlanningSpec(Strict):
     foot_clearance_m: float = Field(ge=0, description="between the feet, seen from above")
     replan_threshold_m: float = Field(gt=0, description="ball displacement that triggers it")
     max_ball_speed_mps: float = Field(gt=0, description="faster balls are not kicked")
+    rest_speed_mps: float = Field(ge=0, description="slower balls are taken to be at rest")
     com_offset_m: tuple[float, float] = Field(description="CoM target from the support sole centre (m), y to the left for the left foot, mirrored for the right")
     com_iterations: int = Field(ge=1)
     yaw_iterations: int = Field(ge=1)

@@ -83,6 +83,7 @@ class OmniKick(Behavior):
         self._time_s = world.time_s
         self._yaw_correction = 0.0
         self._last_pelvis = None
+        self._unraise_com = None
         refusal = self._ball_refusal(world)
         if refusal is None:
             refusal = self._plan_first(world, foot)
@@ -142,9 +143,11 @@ class OmniKick(Behavior):
         return self.direction_robot + yaw_of(self.robot_in_s)
 
     def _ball_in_s(self, world: "WorldModel", ahead_s: float) -> np.ndarray:
-        """The ball where it will be in `ahead_s` seconds: the robot-frame estimate, moved to S
-        through the robot frame's current place in S (from the measured joint angles)."""
-        position, _ = world.ball.predicted(ahead_s)
+        """The ball where it will be in `ahead_s` seconds (where it is, when it is not rolling):
+        the robot-frame estimate, moved to S through the robot frame's current place in S (from
+        the measured joint angles)."""
+        rolling = world.ball.speed > self.spec.planning.rest_speed_mps
+        position = world.ball.predicted(ahead_s)[0] if rolling else world.ball.position
         pelvis, _ = self.body.frames_from_joints(self.support, world.joint_angles)
         robot_in_s = self._robot_frame_in_s(pelvis)
         xy = (robot_in_s @ np.array([position[0], position[1], 0.0, 1.0]))[:2]
@@ -163,6 +166,8 @@ class OmniKick(Behavior):
 
     def _enter(self, phase: Phase, time_s: float) -> None:
         self.phase, self._phase_start = phase, time_s
+        if phase == Phase.UNRAISE and self._unraise_com is None:
+            self._unraise_com = self.com_target
         self.log.phases.append((time_s, phase.value))
 
     def _duration(self, phase: Phase) -> float:
@@ -217,7 +222,7 @@ class OmniKick(Behavior):
             above = plan.sole_on_return_curve(1.0)
             sole = self._blend(above, self.home, u)
             pelvis = self._blend(previous, self.pelvis_start, u)
-            target = self.com_target + u * (self.com_start - self.com_target)
+            target = self._unraise_com + u * (self.com_start - self._unraise_com)
             return self.body.solve(self.support, pelvis, sole, self.start_joints, target,
                                    p.com_iterations, p.yaw_iterations)
         posture = self.body.solve(self.support, previous, sole, self.start_joints,
@@ -287,8 +292,9 @@ class OmniKick(Behavior):
     def _abort(self, reason: str, time_s: float) -> None:
         """Leave the Lean phase for UnRaise from where the pelvis is, the foot staying home."""
         self.log.aborted = reason
-        self._last_pelvis = self._blend(self.pelvis_start, self.lean.pelvis, minimum_jerk(
-            (time_s - self._phase_start) / self._duration(Phase.LEAN)))
+        u = minimum_jerk((time_s - self._phase_start) / self._duration(Phase.LEAN))
+        self._last_pelvis = self._blend(self.pelvis_start, self.lean.pelvis, u)
+        self._unraise_com = self.com_start + u * (self.com_target - self.com_start)
         self.plan.return_curve = CompositePath([BezierCurve([self.home[:3, 3]] * 4)])
         self._enter(Phase.UNRAISE, time_s)
 
