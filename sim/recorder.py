@@ -40,6 +40,14 @@ class Recorder:
         self._projection = pb.computeProjectionMatrixFOV(
             fov=40.0, aspect=size[0] / size[1], nearVal=0.1, farVal=100.0)
 
+    def close_up(self, target, distance_m: float = 1.2) -> None:
+        """Film from `distance_m` away, front-left and above `target` (x, y) instead of the
+        whole pitch: for a kick."""
+        x, y = float(target[0]), float(target[1])
+        self._view = pb.computeViewMatrix(
+            cameraEyePosition=[x + 0.6 * distance_m, y + 0.6 * distance_m, 0.5 * distance_m],
+            cameraTargetPosition=[x - 0.1, y, 0.15], cameraUpVector=[0, 0, 1])
+
     def maybe_capture(self) -> None:
         if self.world.time_s + 1e-9 < self._next_frame_s:
             return
