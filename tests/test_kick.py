@@ -155,3 +155,12 @@ def test_a_ball_out_of_reach_is_refused_and_the_robot_stands():
     result = run_kick_trial(KickTrial(ball_xy=(0.6, 0.0), direction_deg=0.0, seed=2))
     assert not result["kicked"] and "out of reach" in result["reason"]
     assert result["distance_m"] < 0.01 and not result["fell"]
+
+
+@pytest.mark.slow
+def test_a_kick_is_repeatable_with_its_seed():
+    from sim.kick_trial import KickTrial, run_kick_trial
+
+    first, second = (run_kick_trial(KickTrial(ball_xy=(0.17, -0.04), direction_deg=0.0, seed=11))
+                     for _ in range(2))
+    assert first == second
