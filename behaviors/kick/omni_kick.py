@@ -80,7 +80,8 @@ class OmniKick(Behavior):
                        table1_for_distance(self.spec.table1, self.spec.power, distance_m))
         self.direction_robot = math.radians(direction_deg)
         self.start_joints = world.joint_angles.copy()
-        self._time_s = world.time_s
+        self._time_s = self._phase_start = world.time_s
+        self.phase = Phase.LEAN  # for the timing of the first plan
         self._yaw_correction = 0.0
         self._last_pelvis = None
         self._unraise_com = None
@@ -159,8 +160,8 @@ class OmniKick(Behavior):
         contact = self.table1.a / (self.table1.a + self.table1.b)
         kick = self.table1.duration_s * inverse_time_law(self.spec.time_law, contact)
         remaining = {Phase.LEAN: ph.lean_s + ph.raise_s, Phase.RAISE: ph.raise_s}
-        elapsed = self._time_s - getattr(self, "_phase_start", self._time_s)
-        return max(0.0, remaining.get(getattr(self, "phase", Phase.LEAN), 0.0) - elapsed) + kick
+        elapsed = self._time_s - self._phase_start
+        return max(0.0, remaining.get(self.phase, 0.0) - elapsed) + kick
 
     # --- the execution part ---------------------------------------------------------------
 

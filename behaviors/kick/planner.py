@@ -232,12 +232,6 @@ class KickPlanner:
 
     # --- checking -------------------------------------------------------------------------
 
-    def check_points(self, plan: KickPlan) -> list[np.ndarray]:
-        """Kicking sole poses (4x4, S) along the whole single-support motion."""
-        ts = np.linspace(0.0, 1.0, self.spec.planning.path_check_points)
-        return ([plan.sole_on_raise_curve(t) for t in ts] + [plan.sole_on_kick_curve(t) for t in ts]
-                + [plan.sole_on_return_curve(t) for t in ts])
-
     def _check_and_route(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray
                          ) -> str | None:
         """Check the kick curve, then pick the first raise and return routes that pass; None
