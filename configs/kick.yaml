@@ -27,6 +27,7 @@ phases:
   pelvis_height_m: 0.21 # above the support sole in single support (stand: 0.229): more reach
   command_lead_s: 0.02  # the servos lag their targets: send each target this much earlier
   yaw_feedback_gain: 1.0 # Kick phase: share of the measured foot yaw error corrected per cycle
+  lateral_feedback_gain: 1.0  # ... and of its drift across the kick direction
   lean_roll_deg: 0.0    # torso roll toward the support foot (a roll asks more of the kicking ankle)
 
 # The paper's Stability module: while the CoM's ground projection is less than

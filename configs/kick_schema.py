@@ -34,6 +34,7 @@ class Phases(Strict):
     lean_roll_deg: float = Field(ge=0, description="torso roll toward the support foot")
     command_lead_s: float = Field(ge=0, description="targets sent this far ahead in single support")
     yaw_feedback_gain: float = Field(ge=0, le=1, description="per cycle, on the measured foot yaw")
+    lateral_feedback_gain: float = Field(ge=0, le=1, description="per cycle, on its sideways drift")
 
 
 class StabilitySpec(Strict):
