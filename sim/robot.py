@@ -221,19 +221,20 @@ class SimRobot:
     def foot_forces(self) -> dict[str, FootForce]:
         """Normal contact force on each sole and its centre of pressure, in the sole frame.
 
-        Like the NAO's force sensitive resistors, only the normal load is measured."""
+        Like the NAO's force sensitive resistors, only the normal load is measured. PyBullet's
+        contact normal on the ground (body B) points toward the foot (body A)."""
         contacts = pb.getContactPoints(bodyA=self.id, physicsClientId=self.client)
+        sums = {foot_id: np.zeros(7) for foot_id in self._foot_ids.values()}
+        for contact in contacts:  # (force vector, force-weighted point, total normal force)
+            total = sums.get(contact[3])
+            if total is not None:
+                normal, position, f = contact[7], contact[5], contact[9]
+                total += (f * normal[0], f * normal[1], f * normal[2],
+                          f * position[0], f * position[1], f * position[2], f)
         result = {}
         for side, foot_id in self._foot_ids.items():
-            force, moment_point = np.zeros(3), np.zeros(3)
-            total_normal = 0.0
-            for contact in contacts:
-                if contact[3] != foot_id:
-                    continue
-                force += contact[9] * np.array(contact[7])  # the normal on B points toward A
-                moment_point += contact[9] * np.array(contact[5])
-                total_normal += contact[9]
+            total = sums[foot_id]
             sole = self.link_pose(SOLE_LINKS[side])
-            centre = sole.to_local(moment_point / total_normal) if total_normal > 0 else np.zeros(3)
-            result[side] = FootForce(force_n=sole.rotation.T @ force, centre_m=centre)
+            centre = sole.to_local(total[3:6] / total[6]) if total[6] > 0 else np.zeros(3)
+            result[side] = FootForce(force_n=sole.rotation.T @ total[:3], centre_m=centre)
         return result
