@@ -1,0 +1,96 @@
+"""Get up from lying on the front or on the back: keyframe joint trajectories (configs/getup.yaml).
+
+``behaviors.request("getup")``: the side the robot lies on is read from the IMU orientation
+estimate (front, back; on its side it first plays ``side_roll`` to roll onto its back or front).
+Each keyframe gives target angles (degrees) for some joints, the others keeping the previous
+keyframe's; the motion goes from the measured angles through the keyframes, each reached along a
+minimum-jerk blend in ``duration_s`` and held ``hold_s``. At the end the robot must be upright
+(IMU tilt below ``success_tilt_deg``), otherwise the get-up starts again (at most
+``retry_limit`` times). Not interruptible until done.
+"""
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from agent.interface import JOINT_INDEX, JOINT_NAMES
+from behaviors.base import Behavior
+from behaviors.fall import BACK, FRONT, SIDE, lying_side
+from behaviors.stand import minimum_jerk
+from configs.schema import StandSpec
+from configs.walk_schema import GetupSpec, KeyframeSpec
+
+if TYPE_CHECKING:
+    from world_model.world_model import WorldModel
+
+
+class KeyframeMotion:
+    """A keyframe sequence from a start posture; :meth:`at` gives the targets at time t."""
+
+    def __init__(self, frames: list[KeyframeSpec], start: np.ndarray) -> None:
+        self.segments: list[tuple[float, float, np.ndarray, np.ndarray]] = []
+        t, current = 0.0, np.asarray(start, float).copy()
+        for frame in frames:
+            target = current.copy()
+            for name, value in frame.joints_deg.items():
+                target[JOINT_INDEX[name]] = math.radians(value)
+            self.segments.append((t, frame.duration_s, current, target))
+            t += frame.duration_s + frame.hold_s
+            current = target
+        self.duration_s = t
+        self.final = current
+
+    def at(self, t: float) -> np.ndarray:
+        for t0, duration, a, b in reversed(self.segments):
+            if t >= t0:
+                return a + minimum_jerk((t - t0) / duration) * (b - a)
+        return self.segments[0][2].copy()
+
+
+class GetUp(Behavior):
+    name = "getup"
+
+    def __init__(self, spec: GetupSpec, stand: StandSpec, max_velocity: np.ndarray) -> None:
+        self.spec = spec
+        self.stand = np.radians([stand.posture_deg[n] for n in JOINT_NAMES])
+        self.max_velocity = np.asarray(max_velocity, float)
+        self.motion: KeyframeMotion | None = None
+        self.side = FRONT
+        self.attempts = 0
+        self.succeeded = False
+        self._done = False
+        self._t0 = 0.0
+
+    def start(self, world: "WorldModel", **arguments) -> None:
+        self.attempts = 0
+        self.succeeded = False
+        self._done = False
+        self._begin(world)
+
+    def _begin(self, world: "WorldModel") -> None:
+        self.side = lying_side(world.orientation.rotation)
+        frames = {FRONT: self.spec.front, BACK: self.spec.back, SIDE: self.spec.side_roll}[self.side]
+        self.motion = KeyframeMotion(frames, world.joint_angles)
+        self._t0 = world.time_s
+        self.attempts += 1
+
+    def step(self, world: "WorldModel") -> np.ndarray:
+        t = world.time_s - self._t0
+        if t >= self.motion.duration_s and not self._done:
+            upright = world.orientation.tilt < math.radians(self.spec.success_tilt_deg)
+            if self.side != SIDE and upright:
+                self.succeeded, self._done = True, True
+            elif self.side == SIDE or self.attempts <= self.spec.retry_limit:
+                self._begin(world)
+                t = 0.0
+            else:
+                self._done = True
+        return self.motion.at(t)
+
+    def done(self) -> bool:
+        return self._done
+
+    def interruptible(self) -> bool:
+        return self._done
