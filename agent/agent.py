@@ -18,6 +18,7 @@ from behaviors.kick.body import KickBody
 from behaviors.kick.omni_kick import OmniKick
 from behaviors.motion.robot_model import RobotModel
 from behaviors.stand import Stand
+from behaviors.walk.library import locomotion_behaviors
 from configs import CONFIG_DIR, load
 from configs.kick_schema import KickSpec
 from configs.schema import AgentSpec, StandSpec
@@ -70,13 +71,19 @@ class StandStill:
 BehaviorFactory = Callable[[AgentConfig, RobotModel, WorldModel], dict[str, Behavior]]
 
 
+LOCOMOTION = ("walk", "walk_to_pose", "fall", "getup")
+
+
 def default_behaviors(config: AgentConfig, robot_model: RobotModel, world: WorldModel
                       ) -> dict[str, Behavior]:
-    """The behavior library every agent carries."""
+    """The behavior library every agent carries: stand, the omnidirectional kick, and the
+    walk, walk-to-pose, safe fall and get-up of `behaviors.walk.library`."""
+    locomotion = locomotion_behaviors(config, robot_model, world)
     return {
         "stand": Stand(config.stand, robot_model.max_velocity),
         "kick": OmniKick(config.kick_spec(), KickBody(model=robot_model),
                          world.world_spec.ball.radius),
+        **{name: locomotion[name] for name in LOCOMOTION},
     }
 
 

@@ -1,6 +1,7 @@
 """Set up and play a match: two teams of agents on a pitch, judged by the referee.
 
-At this stage the agents stand (the decision layer comes with the match issue); the runner
+At this stage the agents stand and get up if they fall (the decision layer comes with the
+match issue); the runner
 places both teams at their formation positions, plays for the given duration, prints progress
 and returns a summary with ground-truth measurements (falls, torso tilt, real-time factor).
 """
@@ -13,7 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from agent.agent import Agent, AgentConfig
+from agent.agent import Agent, AgentConfig, StandStill
+from behaviors.walk.library import FallGuard
 from agent.interface import JOINT_NAMES
 from configs import CONFIG_DIR, load, preset_path
 from configs.schema import AgentSpec, FieldSpec, MatchSpec, SimSpec, StandSpec
@@ -70,7 +72,8 @@ def build(settings: MatchSettings) -> tuple[Simulation, MatchSpec]:
     start_angles = np.zeros(len(JOINT_NAMES))  # straight legs: Stand must bend them smoothly
     for team, side in zip(match_spec.teams, ("left", "right")):
         for slot in range(settings.team_size):
-            agent = Agent(agent_config) if settings.with_agents else None
+            agent = (Agent(agent_config, decision=FallGuard(StandStill()))
+                     if settings.with_agents else None)
             simulation.add_player(team, slot + 1, side,
                                   formation_pose(match_spec, field, slot, side),
                                   start_angles, agent)
