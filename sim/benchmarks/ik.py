@@ -273,7 +273,9 @@ def print_summary(result: dict, elapsed_s: float) -> None:
 
 
 def print_table2(rows: list[dict]) -> None:
-    print("part 3: the paper's Table 2 in the simulator")
+    print("part 3: the paper's Table 2 in the simulator, the torso HELD IN PLACE by a fixed "
+          "constraint 0.6 m up (the only experiment with outside help), 10 trials per target "
+          "from random leg postures; reached ankle positions from the simulator's ground truth")
     if not rows:
         print("  (no rows)")
         return
