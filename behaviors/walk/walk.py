@@ -28,6 +28,7 @@ import numpy as np
 
 from agent.interface import JOINT_INDEX
 from behaviors.base import Behavior
+from behaviors.fall import torso_rate
 from behaviors.motion.leg_ik import LegIK, rpy_from_pose12
 from behaviors.motion.robot_model import RobotModel
 from behaviors.walk.footsteps import LEFT, RIGHT, compose, relative, wrap_angle
@@ -36,22 +37,6 @@ from configs.walk_schema import WalkSpec
 
 if TYPE_CHECKING:
     from world_model.world_model import WorldModel
-
-
-def angular_rate(world: "WorldModel", previous_rotation: np.ndarray | None, dt: float) -> np.ndarray:
-    """Torso angular rate (rad/s, torso frame): the gyroscope if the world model keeps it, else
-    from the change of the IMU orientation estimate over one cycle."""
-    gyro = getattr(world, "gyro_radps", None)
-    if gyro is not None:
-        return np.asarray(gyro, float)
-    if previous_rotation is None:
-        return np.zeros(3)
-    delta = previous_rotation.T @ world.orientation.rotation
-    angle = math.acos(min(1.0, max(-1.0, (np.trace(delta) - 1.0) / 2.0)))
-    if angle < 1e-12:
-        return np.zeros(3)
-    axis = np.array([delta[2, 1] - delta[1, 2], delta[0, 2] - delta[2, 0], delta[1, 0] - delta[0, 1]])
-    return axis / (2.0 * math.sin(angle)) * angle / dt if angle < math.pi - 1e-6 else np.zeros(3)
 
 
 class Walk(Behavior):
@@ -196,7 +181,7 @@ class Walk(Behavior):
         self._previous_rotation = None
 
     def _sense(self, world: "WorldModel") -> None:
-        rate = angular_rate(world, self._previous_rotation, self.cycle_s)
+        rate = torso_rate(world, self._previous_rotation, self.cycle_s)
         self._previous_rotation = world.orientation.rotation.copy()
         a = self.spec.balance.gyro_filter
         self._gyro = (1.0 - a) * self._gyro + a * rate

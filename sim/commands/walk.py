@@ -15,26 +15,16 @@ from pathlib import Path
 import numpy as np
 
 from sim.commands import CommandError
-from sim.commands.common import add_common, positive_float, write_json
-
-
-def _finite(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
-    return value
+from sim.commands.common import add_common, finite_float, positive_float, write_json
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
     parser = subparsers.add_parser("walk", help="walk with a (vx, vy, omega) command",
                                    description=__doc__,
                                    formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--vx", type=_finite, default=0.2, help="forward speed, m/s (default 0.2)")
-    parser.add_argument("--vy", type=_finite, default=0.0, help="sideways speed, m/s, left > 0")
-    parser.add_argument("--omega", type=_finite, default=0.0, help="turn rate, rad/s, left > 0")
+    parser.add_argument("--vx", type=finite_float, default=0.2, help="forward speed, m/s (default 0.2)")
+    parser.add_argument("--vy", type=finite_float, default=0.0, help="sideways speed, m/s, left > 0")
+    parser.add_argument("--omega", type=finite_float, default=0.0, help="turn rate, rad/s, left > 0")
     parser.add_argument("--duration", type=positive_float, default=10.0,
                         help="simulated seconds of walking (default 10)")
     parser.add_argument("--field", default="sim3d", help="field preset (default sim3d)")
