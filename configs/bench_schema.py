@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from configs.schema import Strict
 
@@ -19,8 +19,20 @@ class SensitivitySpec(Strict):
 
 class KickBenchSpec(Strict):
     positions: dict[str, tuple[float, float]]
+    nominal_position: str
     directions_deg: list[float] = Field(min_length=1)
     trials: int = Field(ge=1)
     ball_jitter_m: float = Field(ge=0)
     foot: Literal["auto", "left", "right"]
     sensitivity: SensitivitySpec
+
+    @model_validator(mode="after")
+    def _nominal_is_a_position(self) -> "KickBenchSpec":
+        if self.nominal_position not in self.positions:
+            raise ValueError(f"nominal_position {self.nominal_position!r} is not one of the "
+                             f"positions {sorted(self.positions)}")
+        return self
+
+    @property
+    def nominal_xy(self) -> tuple[float, float]:
+        return self.positions[self.nominal_position]

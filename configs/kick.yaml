@@ -28,7 +28,6 @@ phases:
   command_lead_s: 0.02  # the servos lag their targets: send each target this much earlier
   yaw_feedback_gain: 1.0 # Kick phase: share of the measured foot yaw error corrected per cycle
   lateral_feedback_gain: 1.0  # ... and of its drift across the kick direction
-  lean_roll_deg: 0.0    # torso roll toward the support foot (a roll asks more of the kicking ankle)
 
 # The paper's Stability module: while the CoM's ground projection is less than
 # required_margin_m inside the support sole, the support-side arm opens by arm_step_deg per

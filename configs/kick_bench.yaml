@@ -9,6 +9,7 @@ positions:
   pos1: [0.15, -0.01]
   pos2: [0.15, -0.05]
   pos3: [0.15, -0.09]
+nominal_position: pos2      # the forward kick's nominal place (kick power, Fig. 8)
 directions_deg: [-90, -45, 0, 45, 90]
 trials: 10
 ball_jitter_m: 0.01          # each trial's ball start moves by up to this much (uniform, x and y)
@@ -21,4 +22,4 @@ sensitivity:
   y_range: [-0.12, 0.02]
   step_m: 0.02
   accurate_error_deg: 5.0
-  accurate_distance_fraction: 0.7   # of the nominal (the median distance over the grid's kicks)
+  accurate_distance_fraction: 0.7   # of the nominal: the distance kicked from the nominal position

@@ -2,7 +2,7 @@
 its phases, its stability loop and its power calibration."""
 from __future__ import annotations
 
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
@@ -31,7 +31,6 @@ class Phases(Strict):
     unraise_s: float = Field(gt=0)
     lift_height_m: float = Field(gt=0, description="of the sole while the foot is carried")
     pelvis_height_m: float = Field(gt=0, description="above the support sole in single support")
-    lean_roll_deg: float = Field(ge=0, description="torso roll toward the support foot")
     command_lead_s: float = Field(ge=0, description="targets sent this far ahead in single support")
     yaw_feedback_gain: float = Field(ge=0, le=1, description="per cycle, on the measured foot yaw")
     lateral_feedback_gain: float = Field(ge=0, le=1, description="per cycle, on its sideways drift")
@@ -40,16 +39,23 @@ class Phases(Strict):
 class StabilitySpec(Strict):
     required_margin_m: float = Field(ge=0)
     release_margin_m: float = Field(ge=0)
+
     arm_step_deg: float = Field(gt=0)
     arm_max_deg: float = Field(gt=0)
     tilt_step_deg: float = Field(gt=0)
     tilt_max_deg: float = Field(ge=0)
     release_fraction: float = Field(ge=0, le=1)
 
+    @model_validator(mode="after")
+    def _release_above_required(self) -> "StabilitySpec":
+        if self.release_margin_m < self.required_margin_m:
+            raise ValueError("release_margin_m must not be below required_margin_m")
+        return self
+
 
 class PlanningSpec(Strict):
     candidate_orientations_deg: list[float] = Field(min_length=1)
-    run_scales: list[float] = Field(min_length=1)
+    run_scales: list[Annotated[float, Field(gt=0, le=1)]] = Field(min_length=1)
     min_kick_duration_s: float = Field(gt=0)
     path_check_points: int = Field(ge=2)
     max_sole_tilt_deg: float = Field(ge=0, description="accepted sole tilt on the kick curve")

@@ -9,6 +9,7 @@ contact time, fall) is read here, on the simulator side, for the result.
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,6 +17,7 @@ import numpy as np
 from agent.agent import Agent
 from agent.interface import JOINT_NAMES
 from agent.kick_decision import KickOnce
+from behaviors.kick.planner import wrap
 from configs import load, preset_path
 from configs.schema import FieldSpec, SimSpec
 from sim.match import SIM_CONFIG, load_agent_config
@@ -41,6 +43,23 @@ class KickTrial:
     noise: bool = True
     params_path: str | None = None
     record: str | None = None
+
+
+def write_kick_params(spec) -> str:
+    """Write a KickSpec to a fresh temporary YAML file (for trials with changed parameters)."""
+    import tempfile
+
+    import yaml
+
+    handle, path = tempfile.mkstemp(prefix="kick_params_", suffix=".yaml")
+    with os.fdopen(handle, "w") as out:
+        yaml.safe_dump(spec.model_dump(mode="json"), out, sort_keys=False)
+    return path
+
+
+def run_trial_job(trial: dict) -> dict:
+    """A process-pool job: one trial from KickTrial's fields."""
+    return run_kick_trial(KickTrial(**trial))
 
 
 def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
@@ -150,7 +169,7 @@ def _result(trial, kick, rest, moved, contact_time, fell, kicked_at) -> dict:
     distance = float(np.linalg.norm(moved))
     kicked = kick.log.refused is None and kicked_at is not None and contact_time is not None
     direction = math.degrees(math.atan2(moved[1], moved[0])) if distance > 0.05 else None
-    error = None if direction is None else (direction - trial.direction_deg + 180) % 360 - 180
+    error = None if direction is None else math.degrees(wrap(math.radians(direction - trial.direction_deg)))
     plan = kick.log.plan
     return {
         "ball_start_m": list(trial.ball_xy), "direction_deg": trial.direction_deg,

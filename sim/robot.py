@@ -43,8 +43,10 @@ class SimRobot:
     """A NAO body in a PyBullet client. Created by `sim.world.SimWorld.add_robot`."""
 
     def __init__(self, client: int, sim: SimSpec, body: RobotBody, team: str, number: int,
-                 position_xy, yaw: float, joint_angles: np.ndarray, rng: np.random.Generator):
+                 position_xy, yaw: float, joint_angles: np.ndarray, rng: np.random.Generator,
+                 ground_id: int):
         self.client, self.sim, self.team, self.number = client, sim, team, number
+        self.ground_id = ground_id
         self.rng = rng
         self.id = pb.loadURDF(str(URDF_PATH), flags=pb.URDF_USE_INERTIA_FROM_FILE,
                               physicsClientId=client)
@@ -82,7 +84,6 @@ class SimRobot:
         if missing:
             raise RuntimeError(f"the NAO URDF lacks joints {sorted(missing)}")
         self._joint_ids = [self.joint_index[n] for n in JOINT_NAMES]
-        self._sole_ids = {side: self.link_index[l] for side, l in SOLE_LINKS.items()}
         self._foot_ids = {side: self.link_index[l] for side, l in FOOT_LINKS.items()}
 
     def _configure_dynamics(self, body: RobotBody) -> None:
@@ -221,9 +222,11 @@ class SimRobot:
     def foot_forces(self) -> dict[str, FootForce]:
         """Normal contact force on each sole and its centre of pressure, in the sole frame.
 
-        Like the NAO's force sensitive resistors, only the normal load is measured. PyBullet's
-        contact normal on the ground (body B) points toward the foot (body A)."""
-        contacts = pb.getContactPoints(bodyA=self.id, physicsClientId=self.client)
+        Like the NAO's force sensitive resistors, only the normal load from the ground is
+        measured (a ball or a robot stepped on is not). PyBullet's contact normal on the ground
+        (body B) points toward the foot (body A)."""
+        contacts = pb.getContactPoints(bodyA=self.id, bodyB=self.ground_id,
+                                       physicsClientId=self.client)
         sums = {foot_id: np.zeros(7) for foot_id in self._foot_ids.values()}
         for contact in contacts:  # (force vector, force-weighted point, total normal force)
             total = sums.get(contact[3])

@@ -143,7 +143,8 @@ class SimWorld:
     def add_robot(self, team: str, number: int, position_xy, yaw: float,
                   joint_angles: np.ndarray) -> SimRobot:
         robot = SimRobot(self.client, self.sim, self.body, team, number, position_xy, yaw,
-                         joint_angles, np.random.default_rng(self.rng.integers(2 ** 63)))
+                         joint_angles, np.random.default_rng(self.rng.integers(2 ** 63)),
+                         self.ground_id)
         self.robots.append(robot)
         return robot
 

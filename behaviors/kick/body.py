@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from agent.interface import JOINT_INDEX, JOINT_NAMES
+from agent.interface import JOINT_INDEX
 from behaviors.motion.leg_ik import LEG_JOINTS, LegIK, LegsSolution, pose12_from
 from behaviors.motion.robot_model import RobotModel
 from configs.robot_geometry import load_body, load_figures, sole_polygon
@@ -81,7 +81,6 @@ class KickBody:
         self.sole_height = -figures.frames["l_sole"].xyz[2]  # ankle above its sole (m)
         self.soles = {side: sole_polygon(figures, body, ANKLE_LINKS[side]) for side in SIDES}
         self.sole_thickness = body.sole.thickness
-        offset = np.asarray(pin.SE3.Identity().translation)
         left_hip = next(j for j in figures.joints if j.name == "LHipYawPitch").origin_xyz
         right_hip = next(j for j in figures.joints if j.name == "RHipYawPitch").origin_xyz
         offset = 0.5 * (np.asarray(left_hip) + np.asarray(right_hip))

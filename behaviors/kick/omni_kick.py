@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from agent.interface import JOINT_INDEX, JOINT_NAMES
+from agent.interface import JOINT_INDEX
 from behaviors.base import Behavior
 from behaviors.kick.body import KickBody, Posture, other, rot_z, transform, yaw_of
 from behaviors.kick.phases import (SINGLE_SUPPORT, Phase, inverse_time_law, next_phase,
@@ -65,6 +65,7 @@ class OmniKick(Behavior):
         self.stability = StabilityController(stability_limits(spec))
         self.log = KickLog()
         self.phase = Phase.DONE
+        self.plan: KickPlan | None = None
 
     # --- the computational part -----------------------------------------------------------
 
@@ -75,6 +76,7 @@ class OmniKick(Behavior):
         if not math.isfinite(direction_deg):
             raise ValueError(f"direction_deg must be a finite number, got {direction_deg!r}")
         self.log = KickLog()
+        self.plan = None
         self.stability.reset()
         self.table1 = (self.spec.table1 if distance_m is None else
                        table1_for_distance(self.spec.table1, self.spec.power, distance_m))
@@ -157,8 +159,10 @@ class OmniKick(Behavior):
     def _time_to_contact(self) -> float:
         """Seconds from now to the planned contact (the phases still to run)."""
         ph = self.spec.phases
-        contact = self.table1.a / (self.table1.a + self.table1.b)
-        kick = self.table1.duration_s * inverse_time_law(self.spec.time_law, contact)
+        plan = self.plan
+        table1 = plan.table1 if plan is not None else self.table1
+        contact = plan.contact_fraction if plan is not None else table1.a / (table1.a + table1.b)
+        kick = table1.duration_s * inverse_time_law(self.spec.time_law, contact)
         remaining = {Phase.LEAN: ph.lean_s + ph.raise_s, Phase.RAISE: ph.raise_s}
         elapsed = self._time_s - self._phase_start
         return max(0.0, remaining.get(self.phase, 0.0) - elapsed) + kick
@@ -189,8 +193,8 @@ class OmniKick(Behavior):
             s = 0.0
         if self.phase == Phase.LEAN:
             self._follow_the_ball(world)
-        if self.phase == Phase.DONE:
-            return self.start_joints.copy()
+            if self.phase != Phase.LEAN:  # aborted: UnRaise begins now
+                s = 0.0
         if self.phase == Phase.KICK:
             self._correct_foot(world, s)
             self.log.planned_strike.append((world.time_s, self.plan.kick_curve(
@@ -268,6 +272,10 @@ class OmniKick(Behavior):
         """The paper's Stability module, in single support: open the support-side arm, then
         tilt the support hip and ankle roll, while the measured CoM is too near the edge."""
         joints = posture.joints.copy()
+        if self.phase == Phase.UNRAISE:  # the foot is still up at first: fade the help out
+            c = self.stability.correction
+            fade = 1.0 - minimum_jerk((world.time_s - self._phase_start) / self._duration(Phase.UNRAISE))
+            return self._apply_correction(joints, fade * c.arm_opening_rad, fade * c.tilt_rad)
         if self.phase not in SINGLE_SUPPORT:
             return joints
         com = self.body.measured_com_xy(self.support, world.joint_angles,
@@ -276,10 +284,14 @@ class OmniKick(Behavior):
         toward = 1.0 if polygon[:, 1].mean() > com[1] else -1.0
         c = self.stability.update(com, polygon, toward)
         self.log.margins.append((world.time_s, c.margin_m))
+        return self._apply_correction(joints, c.arm_opening_rad, c.tilt_rad)
+
+    def _apply_correction(self, joints: np.ndarray, arm_rad: float, tilt_rad: float) -> np.ndarray:
+        """Open the support-side arm by `arm_rad` and tilt the support hip and ankle roll."""
         prefix, outward = ("L", 1.0) if self.support == "left" else ("R", -1.0)
-        joints[JOINT_INDEX[prefix + "ShoulderRoll"]] += outward * c.arm_opening_rad
-        joints[JOINT_INDEX[prefix + "HipRoll"]] += c.tilt_rad
-        joints[JOINT_INDEX[prefix + "AnkleRoll"]] += c.tilt_rad
+        joints[JOINT_INDEX[prefix + "ShoulderRoll"]] += outward * arm_rad
+        joints[JOINT_INDEX[prefix + "HipRoll"]] += tilt_rad
+        joints[JOINT_INDEX[prefix + "AnkleRoll"]] += tilt_rad
         return joints
 
     # --- replanning -----------------------------------------------------------------------

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from behaviors.kick.body import KickBody, Posture, other, rot_z, transform
+from behaviors.kick.body import KickBody, other, rot_z, transform
 from behaviors.motion.bezier import DEGREES, BezierCurve, CompositePath
 from behaviors.motion.stability import convex_hull, polygon_margin
 from configs.kick_schema import KickSpec, Table1
@@ -83,8 +83,8 @@ def wrap(angle: float) -> float:
 
 
 def strike_point(polygon: np.ndarray, foot_orientation: float, face_height: float) -> np.ndarray:
-    """Where the ray from the sole's centre toward `foot_orientation` leaves the sole outline,
-    at `face_height` above the sole (sole frame, m)."""
+    """Where the ray from the sole's centre toward `foot_orientation` leaves the sole's
+    bounding rectangle (the sole box), at `face_height` above the sole (sole frame, m)."""
     centre = polygon.mean(axis=0)
     direction = np.array([math.cos(foot_orientation), math.sin(foot_orientation)])
     lo, hi = polygon.min(axis=0), polygon.max(axis=0)
@@ -295,8 +295,9 @@ class KickPlanner:
         """Whether the kicking foot (sole box, pose in S) comes within the foot clearance of the
         ball, seen from above, while not `ball_clearance_m` above it."""
         corners = self.body.soles[plan.kick]
-        low = (sole[:3, :3] @ np.array([corners[0, 0], corners[0, 1], 0.0]))[2] + sole[2, 3]
-        if min(low, sole[2, 3]) > 2 * self.ball_radius + self.spec.planning.ball_clearance_m:
+        bottom = np.column_stack([corners, np.zeros(len(corners))])
+        lowest = float((bottom @ sole[:3, :3].T)[:, 2].min()) + sole[2, 3]
+        if lowest > 2 * self.ball_radius + self.spec.planning.ball_clearance_m:
             return False
         outline = (sole[:2, :2] @ corners.T).T + sole[:2, 3]
         return -polygon_margin(plan.ball[:2], outline) < self.ball_radius + self.spec.planning.foot_clearance_m

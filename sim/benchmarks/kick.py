@@ -16,9 +16,11 @@ import numpy as np
 
 from configs import CONFIG_DIR, load
 from configs.bench_schema import KickBenchSpec
+from configs.kick_schema import KickSpec
 from sim.benchmarks.paper import paper_results
 from sim.commands.common import add_common, positive_int, write_json
-from sim.kick_trial import KickTrial, run_kick_trial
+from behaviors.kick.planner import wrap
+from sim.kick_trial import KickTrial, run_trial_job
 from sim.parallel import run_many
 
 BENCH_CONFIG = CONFIG_DIR / "kick_bench.yaml"
@@ -59,7 +61,7 @@ def jobs_for(spec: KickBenchSpec, seed: int, trials: int, params: Path | None) -
 
 
 def run_job(job: dict) -> dict:
-    result = run_kick_trial(KickTrial(**job["trial"]))
+    result = run_trial_job(job["trial"])
     result["position"] = job["position"]
     return result
 
@@ -78,7 +80,7 @@ def cell_summary(results: list[dict]) -> dict:
         row.update({
             "mean_mm": np.round(mean, 1).tolist(), "std_mm": np.round(rest.std(axis=0), 1).tolist(),
             "resulting_direction_deg": round(resulting, 2),
-            "error_deg": round((resulting - direction + 180) % 360 - 180, 2),
+            "error_deg": round(math.degrees(wrap(math.radians(resulting - direction))), 2),
             "mean_distance_m": round(float(np.linalg.norm(rest, axis=1).mean()) / 1000, 3),
             "mean_contact_time_s": round(float(np.mean([r["contact_time_s"] for r in kicked])), 3),
         })
@@ -155,6 +157,8 @@ def plot(results: list[dict], spec: KickBenchSpec, path: Path) -> None:
 
 def run(args: argparse.Namespace) -> int:
     spec = load(KickBenchSpec, args.bench_config)
+    if args.params is not None:
+        load(KickSpec, args.params)  # a bad file is reported before the pool starts
     trials = args.trials or spec.trials
     jobs = jobs_for(spec, args.seed, trials, args.params)
     results = run_many(run_job, jobs, args.workers, progress="kicks")

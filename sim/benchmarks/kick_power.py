@@ -19,8 +19,9 @@ from configs import CONFIG_DIR, load
 from configs.bench_schema import KickBenchSpec
 from configs.kick_schema import KickSpec, PowerPoint
 from sim.benchmarks.kick import BENCH_CONFIG, trial_seed
+from sim.commands import CommandError
 from sim.commands.common import add_common, positive_int, write_json
-from sim.kick_trial import KickTrial, run_kick_trial
+from sim.kick_trial import KickTrial, run_trial_job, write_kick_params
 from sim.parallel import run_many
 
 DISTANCES_M = (0.5, 1.0, 1.5, 2.0)
@@ -40,10 +41,6 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     return parser
 
 
-def run_job(trial: dict) -> dict:
-    return run_kick_trial(KickTrial(**trial))
-
-
 def _trials(ball, seed, count, tag, **kwargs) -> list[dict]:
     return [asdict(KickTrial(ball_xy=ball, direction_deg=0.0, foot="right",
                              seed=trial_seed(seed, tag, k), **kwargs)) for k in range(count)]
@@ -54,7 +51,7 @@ def measure(args, ball) -> dict:
     jobs = [job for d in DISTANCES_M
             for job in _trials(ball, args.seed, args.trials, int(100 * d), distance_m=d,
                                params_path=params)]
-    results = run_many(run_job, jobs, args.workers, progress="kicks")
+    results = run_many(run_trial_job, jobs, args.workers, progress="kicks")
     rows = []
     for d in DISTANCES_M:
         reached = [r["distance_m"] for r in results if r["distance_request_m"] == d and r["kicked"]]
@@ -77,18 +74,23 @@ def calibrate(args, ball) -> dict:
     base = load(KickSpec, args.params or CONFIG_DIR / "kick.yaml")
     jobs = []
     for k, duration in enumerate(SWEEP_DURATIONS_S):
-        spec = base.model_copy(update={"table1": base.table1.model_copy(update={"duration_s": duration})})
-        path = Path(f"/tmp/kick_sweep_{k}_{args.seed}.yaml")
-        path.write_text(yaml.safe_dump(spec.model_dump(mode="json"), sort_keys=False))
-        jobs += _trials(ball, args.seed, args.trials, 1000 + k, params_path=str(path))
-    results = run_many(run_job, jobs, args.workers, progress="sweep")
+        params = write_kick_params(base.model_copy(update={"table1": base.table1.model_copy(
+            update={"duration_s": duration})}))
+        jobs += _trials(ball, args.seed, args.trials, 1000 + k, params_path=params)
+    results = run_many(run_trial_job, jobs, args.workers, progress="sweep")
     sweep = []
     for k, duration in enumerate(SWEEP_DURATIONS_S):
         reached = [r["distance_m"] for r in results[k * args.trials:(k + 1) * args.trials]
                    if r["kicked"]]
         sweep.append((duration, float(np.mean(reached)) if reached else 0.0))
         print(f"duration {duration:.2f} s -> {sweep[-1][1]:.2f} m ({len(reached)}/{args.trials} kicked)")
-    durations, distances = np.array(sweep).T
+    kicked = [(d, m) for d, m in sweep if m > 0.0]
+    if len(kicked) < 2:
+        raise CommandError("kick-power --calibrate: fewer than two durations kicked; no fit")
+    durations, distances = np.array(kicked).T
+    if np.any(np.diff(distances) > 0.1 * distances[:-1]):
+        print("warning: the distance does not fall steadily with the duration; the fit "
+              "interpolates the measured points in order of distance")
     order = np.argsort(distances)
     table = [PowerPoint(distance_m=d, a=base.table1.a, b=base.table1.b,
                         duration_s=round(float(np.interp(d, distances[order], durations[order])), 3))
@@ -103,7 +105,9 @@ def calibrate(args, ball) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
-    ball = tuple(load(KickBenchSpec, BENCH_CONFIG).positions["pos2"])
+    ball = tuple(load(KickBenchSpec, BENCH_CONFIG).nominal_xy)
+    if args.params is not None:
+        load(KickSpec, args.params)  # a bad file is reported before the pool starts
     out = calibrate(args, ball) if args.calibrate else measure(args, ball)
     write_json(args.json, {"benchmark": "kick-power", "seed": args.seed, **out})
     return 0

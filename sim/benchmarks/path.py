@@ -15,7 +15,7 @@ import numpy as np
 from configs import CONFIG_DIR, load
 from configs.kick_schema import KickSpec
 from sim.commands.common import add_common, write_json
-from sim.kick_trial import KickTrial, run_kick_trial
+from sim.kick_trial import KickTrial, run_kick_trial, write_kick_params
 
 CURVES = ("linear", "quadratic", "cubic")
 BALL_XY = (0.15, -0.05)
@@ -46,13 +46,9 @@ def run(args: argparse.Namespace) -> int:
     base = load(KickSpec, CONFIG_DIR / "kick.yaml")
     summary, curves = {"rms_tracking_error_mm": {}, "max_tracking_error_mm": {}}, {}
     for k, curve in enumerate(CURVES):
-        spec = base.model_copy(update={"curve": curve})
-        path = Path(f"/tmp/kick_{curve}_{args.seed}.yaml")
-        import yaml
-
-        path.write_text(yaml.safe_dump(spec.model_dump(mode="json"), sort_keys=False))
+        params = write_kick_params(base.model_copy(update={"curve": curve}))
         result = run_kick_trial(KickTrial(ball_xy=BALL_XY, direction_deg=0.0, foot="right",
-                                          seed=args.seed + k, params_path=str(path)), trace=True)
+                                          seed=args.seed + k, params_path=params), trace=True)
         planned, executed = executed_vs_planned(result)
         if len(planned) == 0:
             print(f"{curve}: not kicked ({result['reason']})")

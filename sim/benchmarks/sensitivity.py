@@ -14,14 +14,13 @@ from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from configs import CONFIG_DIR, load
 from configs.bench_schema import KickBenchSpec
 from configs.kick_schema import KickSpec
 from sim.benchmarks.kick import BENCH_CONFIG, MIN_KICK_DISTANCE_M, trial_seed
 from sim.commands.common import add_common, positive_int, write_json
-from sim.kick_trial import KickTrial, run_kick_trial
+from sim.kick_trial import KickTrial, run_trial_job, write_kick_params
 from sim.parallel import run_many
 
 
@@ -34,32 +33,26 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     return parser
 
 
-def fixed_kick_params(path: Path) -> Path:
+def fixed_kick_params() -> str:
     """configs/kick.yaml with the foot orientation fixed to the front and no shortening."""
     spec = load(KickSpec, CONFIG_DIR / "kick.yaml")
-    spec = spec.model_copy(update={
+    return write_kick_params(spec.model_copy(update={
         "table1": spec.table1.model_copy(update={"foot_orientation_deg": 0.0}),
-        "planning": spec.planning.model_copy(update={"run_scales": [1.0]})})
-    path.write_text(yaml.safe_dump(spec.model_dump(mode="json"), sort_keys=False))
-    return path
-
-
-def run_job(trial: dict) -> dict:
-    return run_kick_trial(KickTrial(**trial))
+        "planning": spec.planning.model_copy(update={"run_scales": [1.0]})}))
 
 
 def run(args: argparse.Namespace) -> int:
     bench = load(KickBenchSpec, args.bench_config)
     s = bench.sensitivity
-    params = fixed_kick_params(Path(f"/tmp/kick_fixed_{args.seed}.yaml"))
+    params = fixed_kick_params()
     xs = np.arange(s.x_range[0], s.x_range[1] + 1e-9, s.step_m)
     ys = np.arange(s.y_range[0], s.y_range[1] + 1e-9, s.step_m)
-    nominal_xy = bench.positions["pos2"]
+    nominal_xy = bench.nominal_xy
     grid = [(float(x), float(y)) for x in xs for y in ys] + [tuple(nominal_xy)]
     jobs = [asdict(KickTrial(ball_xy=xy, direction_deg=s.direction_deg, foot=bench.foot,
                              seed=trial_seed(args.seed, i), params_path=str(params)))
             for i, xy in enumerate(grid)]
-    results = run_many(run_job, jobs, args.workers, progress="grid")
+    results = run_many(run_trial_job, jobs, args.workers, progress="grid")
     nominal, results = results[-1], results[:-1]
     nominal_distance = nominal["distance_m"]
     distance = np.full((len(xs), len(ys)), np.nan)

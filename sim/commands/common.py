@@ -30,9 +30,25 @@ def write_json(path: Path | None, data: dict) -> None:
     if path is None:
         return
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(data, indent=2, default=_plain) + "\n")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(data, indent=2, default=_plain) + "\n")
+    except OSError as exc:
+        from sim.commands import CommandError
+
+        raise CommandError(f"--json: cannot write {path}: {exc.strerror or exc}") from None
     print(f"wrote {path}")
+
+
+VIDEO_SUFFIXES = (".mp4", ".gif")
+
+
+def check_record(path: Path | None) -> None:
+    """A --record file must be a video type the recorder writes."""
+    if path is not None and Path(path).suffix.lower() not in VIDEO_SUFFIXES:
+        from sim.commands import CommandError
+
+        raise CommandError(f"--record: expected a .mp4 or .gif file, got {path}")
 
 
 def int_at_least(minimum: int):

@@ -9,7 +9,7 @@ import argparse
 from pathlib import Path
 
 from sim.commands import CommandError, parse_floats
-from sim.commands.common import add_common, write_json
+from sim.commands.common import add_common, check_record, write_json
 
 KICKERS = ("omni", "keyframe")
 
@@ -55,6 +55,7 @@ def trial_from_args(args: argparse.Namespace):
         from configs.kick_schema import KickSpec
 
         load(KickSpec, args.params)  # a bad file is reported before the simulation starts
+    check_record(getattr(args, "record", None))
     if args.kicker != "omni":
         raise CommandError("--kicker keyframe: the keyframe kick is not built yet (issue 6)")
     return KickTrial(ball_xy=tuple(ball), direction_deg=direction, distance_m=distance,

@@ -5,7 +5,8 @@ import argparse
 from pathlib import Path
 
 from sim.commands import CommandError
-from sim.commands.common import add_common, positive_float, positive_int, write_json
+from sim.commands.common import (add_common, check_record, positive_float, positive_int,
+                                 write_json)
 from sim.match import MATCH_CONFIG, SIM_CONFIG, MatchSettings, play
 
 
@@ -43,14 +44,13 @@ def run(args: argparse.Namespace) -> int:
         field=args.field or defaults.field, team_size=args.team_size or defaults.team_size,
         duration_s=args.duration or defaults.duration_s, seed=args.seed, gui=args.gui,
         record=args.record, sim_config=args.sim_config, match_config=args.match_config)
-    if settings.record is not None and settings.record.suffix.lower() not in (".mp4", ".gif"):
-        raise CommandError(f"--record: expected a .mp4 or .gif file, got {settings.record}")
+    check_record(settings.record)
+    if settings.team_size > len(defaults.formation):
+        raise CommandError(f"--team-size: at most {len(defaults.formation)} players per team "
+                           f"(the formation in {args.match_config} has that many slots)")
     print(f"match: {settings.team_size} vs {settings.team_size} on '{settings.field}', "
           f"{settings.duration_s:g} s, seed {settings.seed}")
-    try:
-        result = play(settings)
-    except ValueError as exc:
-        raise CommandError(str(exc)) from None
+    result = play(settings)
     s = result["summary"]
     print(f"final score {s['score']['left']}-{s['score']['right']}  goals {s['goals']}  "
           f"falls {s['falls']}  max torso tilt {s['max_torso_tilt_deg']:.2f} deg  "
