@@ -13,10 +13,10 @@ class KickOnce:
     (robot frame) with `distance_m` and `foot`; stand again afterwards."""
 
     direction_deg: float
-    distance_m: float | None = None
-    foot: str = "auto"
-    settle_s: float = 0.6
-    max_ball_sigma_m: float = 0.01  # kick once the ball estimate is this certain
+    distance_m: float | None
+    foot: str
+    settle_s: float
+    max_ball_sigma_m: float  # kick once the ball estimate is this certain
     kick_time_s: float | None = None  # when the kick was requested (agent time)
     _seen_since: float | None = field(default=None, repr=False)
 

@@ -17,6 +17,22 @@ class SensitivitySpec(Strict):
     accurate_distance_fraction: float = Field(gt=0, le=1)
 
 
+class TrialSpec(Strict):
+    settle_s: float = Field(ge=0)
+    max_ball_sigma_m: float = Field(gt=0)
+    rest_speed_mps: float = Field(gt=0)
+    rest_hold_s: float = Field(ge=0)
+    timeout_s: float = Field(gt=0)
+    min_kick_distance_m: float = Field(ge=0)
+    min_direction_distance_m: float = Field(gt=0)
+
+
+class PowerBenchSpec(Strict):
+    distances_m: list[float] = Field(min_length=1)
+    sweep_durations_s: list[float] = Field(min_length=2)
+    tolerance: float = Field(gt=0)
+
+
 class KickBenchSpec(Strict):
     positions: dict[str, tuple[float, float]]
     nominal_position: str
@@ -25,6 +41,9 @@ class KickBenchSpec(Strict):
     ball_jitter_m: float = Field(ge=0)
     foot: Literal["auto", "left", "right"]
     sensitivity: SensitivitySpec
+    trial: TrialSpec
+    power: PowerBenchSpec
+    path_ball_m: tuple[float, float]
 
     @model_validator(mode="after")
     def _nominal_is_a_position(self) -> "KickBenchSpec":

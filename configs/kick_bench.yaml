@@ -23,3 +23,27 @@ sensitivity:
   step_m: 0.02
   accurate_error_deg: 5.0
   accurate_distance_fraction: 0.7   # of the nominal: the distance kicked from the nominal position
+
+# One kick experiment (sim/kick_trial.py): the robot looks at the ball until its estimate is
+# this certain and has been held this long, then kicks; the trial ends when the ball has been
+# slower than rest_speed_mps for rest_hold_s (or at timeout_s). A trial whose ball moved less
+# than min_kick_distance_m did not really kick; directions are measured beyond
+# min_direction_distance_m.
+trial:
+  settle_s: 0.6
+  max_ball_sigma_m: 0.01
+  rest_speed_mps: 0.01
+  rest_hold_s: 0.5
+  timeout_s: 14.0
+  min_kick_distance_m: 0.3
+  min_direction_distance_m: 0.05
+
+# bench kick-power: requested distances (m), the calibration sweep's Kick durations (s), and
+# the accepted relative error.
+power:
+  distances_m: [0.5, 1.0, 1.5, 2.0]
+  sweep_durations_s: [0.14, 0.18, 0.22, 0.26, 0.32, 0.4, 0.5, 0.65, 0.85, 1.1]
+  tolerance: 0.2
+
+# bench path (Fig. 5): the ball of the forward kick whose curves are compared.
+path_ball_m: [0.15, -0.05]

@@ -3,7 +3,7 @@
 The robot stands at the origin facing +x on the `sim3d` field (room to roll); the ball is put at
 (x, y) in the robot's pelvis-ground frame, optionally rolling. The agent perceives the ball with
 its own noisy vision, decides to kick (agent.kick_decision.KickOnce) and kicks. The trial ends
-when the ball has rested for `rest_hold_s` (or at `timeout_s`). Ground truth (ball rest point,
+when the ball has rested (the `trial` settings of configs/kick_bench.yaml). Ground truth (ball rest point,
 contact time, fall) is read here, on the simulator side, for the result.
 """
 from __future__ import annotations
@@ -18,14 +18,15 @@ from agent.agent import Agent
 from agent.interface import JOINT_NAMES
 from agent.kick_decision import KickOnce
 from behaviors.kick.planner import wrap
-from configs import load, preset_path
+from configs import CONFIG_DIR, load, preset_path
+from configs.bench_schema import KickBenchSpec
 from configs.schema import FieldSpec, SimSpec
 from sim.match import SIM_CONFIG, load_agent_config
 from sim.nao_urdf import load_body
 from sim.referee import Referee
 from sim.simulation import Simulation
 
-REST_SPEED_MPS = 0.01
+BENCH_CONFIG = CONFIG_DIR / "kick_bench.yaml"
 
 
 @dataclass
@@ -38,8 +39,6 @@ class KickTrial:
     seed: int = 0
     gui: bool = False
     field: str = "sim3d"
-    timeout_s: float = 14.0
-    rest_hold_s: float = 0.5
     noise: bool = True
     params_path: str | None = None
     record: str | None = None
@@ -74,10 +73,12 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         from configs.kick_schema import KickSpec
 
         config.kick = load(KickSpec, trial.params_path)
-    decision = KickOnce(trial.direction_deg, trial.distance_m, trial.foot)
+    t = load(KickBenchSpec, BENCH_CONFIG).trial
+    decision = KickOnce(trial.direction_deg, trial.distance_m, trial.foot, t.settle_s,
+                        t.max_ball_sigma_m)
     agent = Agent(config, decision=decision)
     simulation = Simulation(field, sim_spec, load_body(),
-                            Referee(field, sim_spec.ball.radius, 3600.0), seed=trial.seed,
+                            Referee(field, sim_spec.ball.radius, t.timeout_s + 1.0), seed=trial.seed,
                             gui=trial.gui)
     stand = np.radians([config.stand.posture_deg[n] for n in JOINT_NAMES])
     player = simulation.add_player("blue", 1, "left", (0.0, 0.0, 0.0), stand, agent)
@@ -99,7 +100,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     rest_since, kicked_at, estimate_error = None, None, None
     trace_rows = []
     rolling_started = not any(trial.ball_velocity_xy)
-    while world.time_s < trial.timeout_s:
+    while world.time_s < t.timeout_s:
         if not rolling_started and decision._seen_since is not None:
             world.place_ball(world.ball_position()[:2], velocity_world)  # roll once it is seen
             rolling_started = True
@@ -114,9 +115,9 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         kick = agent.behaviors.behaviors["kick"]
         finished = kicked_at is not None and (kick.done() or kick.log.refused)
         speed = float(np.linalg.norm(world.ball_velocity()[:2]))
-        if finished and speed < REST_SPEED_MPS:
+        if finished and speed < t.rest_speed_mps:
             rest_since = rest_since if rest_since is not None else world.time_s
-            if world.time_s - rest_since >= trial.rest_hold_s and agent.behaviors.current.done():
+            if world.time_s - rest_since >= t.rest_hold_s and agent.behaviors.current.done():
                 break
         else:
             rest_since = None
@@ -127,7 +128,8 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     moved = rest_robot - np.asarray(trial.ball_xy, float)
     contact_time = (None if contact.first_time_s is None or kicked_at is None
                     else contact.first_time_s - kicked_at)
-    result = _result(trial, kick, rest_robot, moved, contact_time, player.falls > 0, kicked_at)
+    result = _result(trial, kick, rest_robot, moved, contact_time, player.falls > 0, kicked_at,
+                     t.min_direction_distance_m)
     result["ball_estimate_error_m"] = estimate_error
     if trace:
         result["trace"] = trace_rows
@@ -165,10 +167,10 @@ def _trace_row(world, robot) -> dict:
             "tilt_deg": math.degrees(robot.torso_tilt())}
 
 
-def _result(trial, kick, rest, moved, contact_time, fell, kicked_at) -> dict:
+def _result(trial, kick, rest, moved, contact_time, fell, kicked_at, min_distance) -> dict:
     distance = float(np.linalg.norm(moved))
     kicked = kick.log.refused is None and kicked_at is not None and contact_time is not None
-    direction = math.degrees(math.atan2(moved[1], moved[0])) if distance > 0.05 else None
+    direction = math.degrees(math.atan2(moved[1], moved[0])) if distance > min_distance else None
     error = None if direction is None else math.degrees(wrap(math.radians(direction - trial.direction_deg)))
     plan = kick.log.plan
     return {

@@ -24,7 +24,6 @@ from sim.kick_trial import KickTrial, run_trial_job
 from sim.parallel import run_many
 
 BENCH_CONFIG = CONFIG_DIR / "kick_bench.yaml"
-MIN_KICK_DISTANCE_M = 0.3  # a trial whose ball moved less did not really kick
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
@@ -66,10 +65,11 @@ def run_job(job: dict) -> dict:
     return result
 
 
-def cell_summary(results: list[dict]) -> dict:
-    """The paper's per-cell figures from the trials of one position and direction."""
+def cell_summary(results: list[dict], min_distance: float) -> dict:
+    """The paper's per-cell figures from the trials of one position and direction (a trial
+    counts as kicked when the ball moved at least `min_distance` m)."""
     direction = results[0]["direction_deg"]
-    kicked = [r for r in results if r["kicked"] and r["distance_m"] >= MIN_KICK_DISTANCE_M]
+    kicked = [r for r in results if r["kicked"] and r["distance_m"] >= min_distance]
     row = {"direction_deg": direction, "trials": len(results), "kicked_trials": len(kicked),
            "falls": sum(r["fell"] for r in results),
            "refusals": sorted({r["reason"] for r in results if r["reason"]})}
@@ -92,7 +92,8 @@ def summarise(results: list[dict], spec: KickBenchSpec) -> dict:
     for name in spec.positions:
         for direction in spec.directions_deg:
             trials = [r for r in results if r["position"] == name and r["direction_deg"] == direction]
-            cells.setdefault(name, {})[f"{direction:g}"] = cell_summary(trials)
+            cells.setdefault(name, {})[f"{direction:g}"] = cell_summary(
+                trials, spec.trial.min_kick_distance_m)
     kicked = [c for row in cells.values() for c in row.values() if c["kicked_trials"] == c["trials"]]
     errors = [abs(c["error_deg"]) for c in kicked]
     summary = {

@@ -24,9 +24,6 @@ from sim.commands.common import add_common, positive_int, write_json
 from sim.kick_trial import KickTrial, run_trial_job, write_kick_params
 from sim.parallel import run_many
 
-DISTANCES_M = (0.5, 1.0, 1.5, 2.0)
-SWEEP_DURATIONS_S = (0.14, 0.18, 0.22, 0.26, 0.32, 0.4, 0.5, 0.65, 0.85, 1.1)
-TOLERANCE = 0.2  # the bar: within 20 %
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
@@ -41,19 +38,19 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     return parser
 
 
-def _trials(ball, seed, count, tag, **kwargs) -> list[dict]:
-    return [asdict(KickTrial(ball_xy=ball, direction_deg=0.0, foot="right",
+def _trials(bench, seed, count, tag, **kwargs) -> list[dict]:
+    return [asdict(KickTrial(ball_xy=bench.nominal_xy, direction_deg=0.0, foot=bench.foot,
                              seed=trial_seed(seed, tag, k), **kwargs)) for k in range(count)]
 
 
-def measure(args, ball) -> dict:
+def measure(args, bench) -> dict:
     params = str(args.params) if args.params else None
-    jobs = [job for d in DISTANCES_M
-            for job in _trials(ball, args.seed, args.trials, int(100 * d), distance_m=d,
+    jobs = [job for d in bench.power.distances_m
+            for job in _trials(bench, args.seed, args.trials, int(100 * d), distance_m=d,
                                params_path=params)]
     results = run_many(run_trial_job, jobs, args.workers, progress="kicks")
     rows = []
-    for d in DISTANCES_M:
+    for d in bench.power.distances_m:
         reached = [r["distance_m"] for r in results if r["distance_request_m"] == d and r["kicked"]]
         mean = float(np.mean(reached)) if reached else 0.0
         rows.append({"requested_m": d, "mean_m": round(mean, 3),
@@ -65,21 +62,22 @@ def measure(args, ball) -> dict:
     for row in rows:
         print(f"{row['requested_m']:>13.2f}  {row['mean_m']:>11.2f}  {row['std_m'] or 0:>5.2f}  "
               f"{100 * row['relative_error']:>+5.0f}%  {row['kicked']}/{row['trials']}  {row['falls']}")
-    within = all(abs(r["relative_error"]) <= TOLERANCE for r in rows)
-    print(f"all within {TOLERANCE:.0%}: {'yes' if within else 'no'}")
-    return {"rows": rows, "all_within_20_percent": within}
+    tolerance = bench.power.tolerance
+    within = all(abs(r["relative_error"]) <= tolerance for r in rows)
+    print(f"all within {tolerance:.0%}: {'yes' if within else 'no'}")
+    return {"rows": rows, "tolerance": tolerance, "all_within_tolerance": within}
 
 
-def calibrate(args, ball) -> dict:
+def calibrate(args, bench) -> dict:
     base = load(KickSpec, args.params or CONFIG_DIR / "kick.yaml")
     jobs = []
-    for k, duration in enumerate(SWEEP_DURATIONS_S):
+    for k, duration in enumerate(bench.power.sweep_durations_s):
         params = write_kick_params(base.model_copy(update={"table1": base.table1.model_copy(
             update={"duration_s": duration})}))
-        jobs += _trials(ball, args.seed, args.trials, 1000 + k, params_path=params)
+        jobs += _trials(bench, args.seed, args.trials, 1000 + k, params_path=params)
     results = run_many(run_trial_job, jobs, args.workers, progress="sweep")
     sweep = []
-    for k, duration in enumerate(SWEEP_DURATIONS_S):
+    for k, duration in enumerate(bench.power.sweep_durations_s):
         reached = [r["distance_m"] for r in results[k * args.trials:(k + 1) * args.trials]
                    if r["kicked"]]
         sweep.append((duration, float(np.mean(reached)) if reached else 0.0))
@@ -94,7 +92,7 @@ def calibrate(args, ball) -> dict:
     order = np.argsort(distances)
     table = [PowerPoint(distance_m=d, a=base.table1.a, b=base.table1.b,
                         duration_s=round(float(np.interp(d, distances[order], durations[order])), 3))
-             for d in DISTANCES_M]
+             for d in bench.power.distances_m]
     print("fitted power table:", table)
     if args.out:
         spec = base.model_copy(update={"power": table})
@@ -105,9 +103,9 @@ def calibrate(args, ball) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
-    ball = tuple(load(KickBenchSpec, BENCH_CONFIG).nominal_xy)
+    bench = load(KickBenchSpec, BENCH_CONFIG)
     if args.params is not None:
         load(KickSpec, args.params)  # a bad file is reported before the pool starts
-    out = calibrate(args, ball) if args.calibrate else measure(args, ball)
+    out = calibrate(args, bench) if args.calibrate else measure(args, bench)
     write_json(args.json, {"benchmark": "kick-power", "seed": args.seed, **out})
     return 0

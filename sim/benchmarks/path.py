@@ -13,12 +13,13 @@ from pathlib import Path
 import numpy as np
 
 from configs import CONFIG_DIR, load
+from configs.bench_schema import KickBenchSpec
 from configs.kick_schema import KickSpec
+from sim.benchmarks.kick import BENCH_CONFIG
 from sim.commands.common import add_common, write_json
 from sim.kick_trial import KickTrial, run_kick_trial, write_kick_params
 
 CURVES = ("linear", "quadratic", "cubic")
-BALL_XY = (0.15, -0.05)
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
@@ -44,10 +45,11 @@ def executed_vs_planned(result: dict) -> tuple[np.ndarray, np.ndarray]:
 
 def run(args: argparse.Namespace) -> int:
     base = load(KickSpec, CONFIG_DIR / "kick.yaml")
+    ball = load(KickBenchSpec, BENCH_CONFIG).path_ball_m
     summary, curves = {"rms_tracking_error_mm": {}, "max_tracking_error_mm": {}}, {}
     for k, curve in enumerate(CURVES):
         params = write_kick_params(base.model_copy(update={"curve": curve}))
-        result = run_kick_trial(KickTrial(ball_xy=BALL_XY, direction_deg=0.0, foot="right",
+        result = run_kick_trial(KickTrial(ball_xy=ball, direction_deg=0.0, foot="right",
                                           seed=args.seed + k, params_path=params), trace=True)
         planned, executed = executed_vs_planned(result)
         if len(planned) == 0:

@@ -18,7 +18,7 @@ import numpy as np
 from configs import CONFIG_DIR, load
 from configs.bench_schema import KickBenchSpec
 from configs.kick_schema import KickSpec
-from sim.benchmarks.kick import BENCH_CONFIG, MIN_KICK_DISTANCE_M, trial_seed
+from sim.benchmarks.kick import BENCH_CONFIG, trial_seed
 from sim.commands.common import add_common, positive_int, write_json
 from sim.kick_trial import KickTrial, run_trial_job, write_kick_params
 from sim.parallel import run_many
@@ -58,7 +58,7 @@ def run(args: argparse.Namespace) -> int:
     distance = np.full((len(xs), len(ys)), np.nan)
     error = np.full((len(xs), len(ys)), np.nan)
     for r, (i, j) in zip(results, [(i, j) for i in range(len(xs)) for j in range(len(ys))]):
-        if r["kicked"] and r["distance_m"] >= MIN_KICK_DISTANCE_M:
+        if r["kicked"] and r["distance_m"] >= bench.trial.min_kick_distance_m:
             distance[i, j], error[i, j] = r["distance_m"], r["error_deg"]
     kickable = ~np.isnan(distance)
     accurate = kickable & (np.abs(np.nan_to_num(error, nan=99)) <= s.accurate_error_deg) & (
