@@ -20,6 +20,11 @@ class KickOnce:
     kick_time_s: float | None = None  # when the kick was requested (agent time)
     _seen_since: float | None = field(default=None, repr=False)
 
+    @property
+    def ball_seen_since(self) -> float | None:
+        """Agent time (s) since which the ball has been tracked without a break, or None."""
+        return self._seen_since
+
     def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None:
         if self.kick_time_s is not None:
             if behaviors.current_name == "kick" and behaviors.current.done():

@@ -206,6 +206,7 @@ class SimSpec(Strict):
     ball: BallSpec
     sensors: SensorNoiseSpec
     say_max_chars: int = Field(ge=1)
+    fallen_tilt_deg: float = Field(gt=0, lt=180, description="the referee counts a fall past it")
 
 
 # --- behaviors ---------------------------------------------------------------------------------

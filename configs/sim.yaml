@@ -51,3 +51,5 @@ sensors:
     max_distance_m: 40.0
 
 say_max_chars: 20
+# The referee (and every benchmark) counts a fall when the torso tilts past this angle.
+fallen_tilt_deg: 50.0

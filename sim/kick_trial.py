@@ -101,7 +101,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     trace_rows = []
     rolling_started = not any(trial.ball_velocity_xy)
     while world.time_s < t.timeout_s:
-        if not rolling_started and decision._seen_since is not None:
+        if not rolling_started and decision.ball_seen_since is not None:
             world.place_ball(world.ball_position()[:2], velocity_world)  # roll once it is seen
             rolling_started = True
         if trace:

@@ -174,8 +174,9 @@ class SimRobot:
         """Angle (rad) between the torso's z axis and the vertical."""
         return float(np.arccos(np.clip(self.torso_pose().rotation[2, 2], -1.0, 1.0)))
 
-    def is_fallen(self, tilt_limit: float = np.radians(50.0)) -> bool:
-        return self.torso_tilt() > tilt_limit
+    def is_fallen(self) -> bool:
+        """The referee's view (ground truth): the torso tilted past `fallen_tilt_deg`."""
+        return self.torso_tilt() > np.radians(self.sim.fallen_tilt_deg)
 
     def centre_of_mass(self) -> np.ndarray:
         """Mass-weighted mean of the links' centres of mass (world frame, m)."""
