@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from agent.interface import JOINT_INDEX, JOINT_NAMES
+from agent.interface import JOINT_INDEX
 from behaviors.base import Behavior
 from behaviors.fall import BACK, FRONT, SIDE, lying_side
 from behaviors.stand import minimum_jerk
@@ -54,7 +54,7 @@ class GetUp(Behavior):
 
     def __init__(self, spec: GetupSpec, stand: StandSpec, max_velocity: np.ndarray) -> None:
         self.spec = spec
-        self.stand = np.radians([stand.posture_deg[n] for n in JOINT_NAMES])
+        self.stand = stand.posture_rad
         self.max_velocity = np.asarray(max_velocity, float)
         self.motion: KeyframeMotion | None = None
         self.side = FRONT

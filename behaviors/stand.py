@@ -5,7 +5,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from agent.interface import JOINT_NAMES
+
 from behaviors.base import Behavior
 from configs.schema import StandSpec
 
@@ -26,7 +26,7 @@ class Stand(Behavior):
     name = "stand"
 
     def __init__(self, spec: StandSpec, max_velocity: np.ndarray) -> None:
-        self.posture = np.radians([spec.posture_deg[n] for n in JOINT_NAMES])
+        self.posture = spec.posture_rad
         self.spec = spec
         self.max_velocity = np.asarray(max_velocity, dtype=float)
         self._from = self.posture.copy()

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from typing import Literal
 
+import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 Vec3 = tuple[float, float, float]
@@ -232,6 +233,13 @@ class StandSpec(Strict):
     min_transition_s: float = Field(ge=0)
 
     _names = field_validator("posture_deg")(check_joint_names)
+
+    @property
+    def posture_rad(self) -> np.ndarray:
+        """The posture (rad) in the interface's JOINT_NAMES order."""
+        from agent.interface import JOINT_NAMES
+
+        return np.radians([self.posture_deg[n] for n in JOINT_NAMES])
 
 
 # --- agent -------------------------------------------------------------------------------------

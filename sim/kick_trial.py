@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from agent.agent import Agent
-from agent.interface import JOINT_NAMES
+
 from agent.kick_decision import KickOnce
 from behaviors.kick.planner import wrap
 from configs import CONFIG_DIR, load, preset_path
@@ -80,7 +80,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     simulation = Simulation(field, sim_spec, load_body(),
                             Referee(field, sim_spec.ball.radius, t.timeout_s + 1.0), seed=trial.seed,
                             gui=trial.gui)
-    stand = np.radians([config.stand.posture_deg[n] for n in JOINT_NAMES])
+    stand = config.stand.posture_rad
     player = simulation.add_player("blue", 1, "left", (0.0, 0.0, 0.0), stand, agent)
     robot, world = player.robot, simulation.world
     start = robot.link_pose("pelvis")

@@ -79,8 +79,7 @@ def build(settings: MatchSettings) -> tuple[Simulation, MatchSpec]:
                                   start_angles, agent)
     if not settings.with_agents:  # raw stepping holds the start posture
         for player in simulation.players:
-            player.robot.command(np.radians(
-                [agent_config.stand.posture_deg[n] for n in JOINT_NAMES]))
+            player.robot.command(agent_config.stand.posture_rad)
     simulation.world.place_ball((0.0, 0.0))
     return simulation, match_spec
 

@@ -13,9 +13,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Callable
 
-import numpy as np
 
-from agent.interface import JOINT_NAMES
 from behaviors.base import Behavior, BehaviorManager
 from behaviors.motion.leg_ik import LegIK
 from behaviors.motion.robot_model import RobotModel
@@ -50,7 +48,7 @@ def locomotion_behaviors(config, robot_model: RobotModel, world=None,
 
     walk_config = walk_config or load_walk_config()
     getup_config = getup_config or load_getup_config()
-    stand_posture = np.radians([config.stand.posture_deg[n] for n in JOINT_NAMES])
+    stand_posture = config.stand.posture_rad
     walk = Walk(walk_config.walk, config.cycle_s, robot_model, stand_posture, LegIK())
     return {
         "stand": Stand(config.stand, robot_model.max_velocity),

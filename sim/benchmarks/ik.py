@@ -13,7 +13,6 @@ import argparse
 import importlib
 import math
 import time
-from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
@@ -21,7 +20,7 @@ import pinocchio as pin
 from agent.interface import JOINT_INDEX, JOINT_NAMES
 from behaviors.motion.leg_ik import LEG_JOINTS, LEGS, LegIK
 from behaviors.motion.robot_model import RobotModel
-from sim.commands.common import positive_int, write_json
+from sim.commands.common import add_common, positive_int, write_json
 
 ANKLE_FRAMES = {"left": "l_ankle", "right": "r_ankle"}
 NEUTRAL_LEG = (0.0, 0.0, -0.4, 0.8, -0.4, 0.0)  # knees bent: the numerical IK's warm start
@@ -38,8 +37,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
                         help="random reachable poses per leg (default 10000)")
     parser.add_argument("--numerical-samples", type=positive_int, default=500,
                         help="targets per leg for the numerical IK (default 500)")
-    parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
-    parser.add_argument("--json", type=Path, metavar="FILE", help="write results as JSON")
+    add_common(parser, gui=False)
     return parser
 
 

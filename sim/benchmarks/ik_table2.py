@@ -63,7 +63,7 @@ def table2_rows(seed: int = 0) -> list[dict]:
     sim = load(SimSpec, CONFIG_DIR / "sim.yaml")
     stand_spec = load(StandSpec, CONFIG_DIR / "stand.yaml")
     field = load(FieldSpec, preset_path("field", "spl"))
-    stand = np.radians([stand_spec.posture_deg[n] for n in JOINT_NAMES])
+    stand = stand_spec.posture_rad
     ik, rng = LegIK(), np.random.default_rng(seed)
     rows = []
     for paper in paper_rows():

@@ -9,10 +9,8 @@ from __future__ import annotations
 import argparse
 import time
 
-import numpy as np
 
 from agent.agent import Agent
-from agent.interface import JOINT_NAMES
 from configs import load, preset_path
 from configs.schema import FieldSpec, MatchSpec, SimSpec
 from sim.commands.common import add_common, positive_float, write_json
@@ -39,7 +37,7 @@ def measure(robots: int, with_agents: bool, duration_s: float, seed: int) -> flo
     match_spec = load(MatchSpec, MATCH_CONFIG)
     field = load(FieldSpec, preset_path("field", match_spec.field))
     agent_config = load_agent_config(sim_spec)
-    stand = np.radians([agent_config.stand.posture_deg[n] for n in JOINT_NAMES])
+    stand = agent_config.stand.posture_rad
     simulation = Simulation(field, sim_spec, load_body(),
                             Referee(field, sim_spec.ball.radius, duration_s + 1.0), seed=seed)
     for k in range(robots):

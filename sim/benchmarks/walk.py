@@ -28,7 +28,7 @@ import numpy as np
 import pybullet as pb
 
 from agent.agent import Agent
-from agent.interface import JOINT_NAMES
+
 from behaviors.walk.library import CommandedWalk, FallGuard, load_getup_config, load_walk_config, locomotion_behaviors
 from configs import load, preset_path
 from configs.schema import FieldSpec, SimSpec
@@ -64,7 +64,7 @@ def build_trial(decision, seed: int = 0, field: str = "sim3d", gui: bool = False
     sim_spec = load(SimSpec, sim_config)
     field_spec = load(FieldSpec, preset_path("field", field))
     agent_config = load_agent_config(sim_spec)
-    stand = np.radians([agent_config.stand.posture_deg[n] for n in JOINT_NAMES])
+    stand = agent_config.stand.posture_rad
     simulation = Simulation(field_spec, sim_spec, load_body(),
                             Referee(field_spec, sim_spec.ball.radius, duration_s), seed=seed, gui=gui)
     guard = FallGuard(decision, load_getup_config().fall)

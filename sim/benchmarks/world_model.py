@@ -23,7 +23,7 @@ import time
 import numpy as np
 
 from agent.agent import Agent
-from agent.interface import JOINT_NAMES
+
 from behaviors.stand import Stand
 from configs import load, preset_path
 from configs.schema import FieldSpec, SimSpec
@@ -33,7 +33,7 @@ from sim.nao_urdf import load_body
 from sim.referee import Referee
 from sim.simulation import Simulation
 from sim.world import SimWorld
-from world_model.body_frame import compose, inverse, transform_points, wrap_angle
+from world_model.body_frame import inverse, transform_points, wrap_angle
 
 GOALS = {"position_error_mean_m": 0.05, "position_error_p95_m": 0.15,
          "heading_error_mean_deg": 2.0, "ball_error_mean_m": 0.05, "relocalisation_s": 5.0}
@@ -44,8 +44,6 @@ RELOCALISED_M, RELOCALISED_DEG, RELOCALISED_HOLD_S = 0.10, 5.0, 1.0
 STOP_BEFORE_BEAM_S = 1.5
 ROLL_SPEEDS = (0.3, 0.8, 1.5, 2.5, 4.0, 6.0)
 TABLE_KNOTS = (0.0, 0.05, 0.1, 0.2, 0.3, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0)
-
-
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
@@ -117,7 +115,7 @@ def _behaviors(with_walk: bool, fall_guard: bool):
             from behaviors.walk.library import load_walk_config
             from behaviors.walk.walk import Walk
 
-            stand_posture = np.radians([config.stand.posture_deg[n] for n in JOINT_NAMES])
+            stand_posture = config.stand.posture_rad
             library["walk"] = Walk(load_walk_config().walk, config.cycle_s, robot_model,
                                    stand_posture)
         return library
@@ -189,7 +187,7 @@ def run_benchmark(args) -> dict:
             pass
     agent = Agent(agent_config, decision=decision, behaviors=_behaviors(walk_ok, args.fall_guard))
     head = agent.head
-    stand = np.radians([agent_config.stand.posture_deg[n] for n in JOINT_NAMES])
+    stand = agent_config.stand.posture_rad
     start_pose = (route[-1][0], route[-1][1] - 0.5, -math.pi / 2)
     player = simulation.add_player("blue", 1, "left", start_pose, stand, agent)
     robot, world = player.robot, agent.world
