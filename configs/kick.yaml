@@ -14,6 +14,18 @@ table1:
   hP3: 0.05
   duration_s: 0.25
   foot_orientation_deg: auto
+  strike_shift_m: 0.015  # ours: the front face strikes a little toward the big toe (clear of the support foot)
+
+# Table 1 for other directions (the paper tuned its parameters by hand for each test). The
+# direction is measured from the kicking foot's forward axis toward the support foot (+90: the
+# right foot kicks to the left, with its inner side). Values not given are those of `table1`;
+# between entries every value is interpolated, beyond the last one held. Up to 45 deg the
+# forward parameters serve (struck with the centre of the face); a kick straight across the
+# body has a short curve, because the NAO's leg reaches only about 6 cm outward of its stance,
+# and strikes with the front part of the inner side, which keeps the ankle nearer the hip.
+table1_by_direction:
+  - {inward_deg: 45, strike_shift_m: 0.0}
+  - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.14, strike_shift_m: 0.035}
 
 curve: cubic            # linear | quadratic | cubic (quadratic uses hP0, hP1 and hP3)
 time_law: smoothstep    # how the curve parameter runs in time during the Kick phase
@@ -22,7 +34,8 @@ phases:
   lean_s: 0.7           # shift the CoM over the support foot
   raise_s: 0.35         # lift the kicking foot to the curve start
   return_s: 0.6        # back above its place, not touching the ground
-  unraise_s: 0.7        # foot down, CoM back between the feet
+  unraise_s: 0.9        # foot down, CoM back between the feet
+  unraise_foot_share: 0.45  # the foot goes down first; the CoM moves only once it is down
   lift_height_m: 0.04
   pelvis_height_m: 0.21 # above the support sole in single support (stand: 0.229): more reach
   command_lead_s: 0.02  # the servos lag their targets: send each target this much earlier
@@ -40,6 +53,10 @@ stability:
   tilt_step_deg: 1.0
   tilt_max_deg: 10.0
   release_fraction: 0.05
+  # Not in the paper: an ankle strategy on the IMU. In single support the support ankle turns
+  # against the torso's tilt (roll and pitch) and its rate.
+  ankle_gain: 0.5
+  ankle_damping_s: 0.05
 
 planning:
   candidate_orientations_deg: [0, 90, -90, 180]   # front, left side, right side, heel

@@ -22,6 +22,26 @@ class Table1(Strict):
     foot_orientation_deg: float | Literal["auto"] = Field(
         description="angle from the foot's forward axis to the ball-to-target vector: 0 strikes "
                     "with the front, +-90 with a side, 180 with the heel; auto chooses")
+    strike_shift_m: float = Field(
+        default=0.0, description="not in the paper: how far the striking point is from the centre "
+                                 "of its face, toward the toes on a side face, toward the inner "
+                                 "side (the big toe) on the front face")
+
+
+class Table1Override(Strict):
+    """Table 1 for one kick direction. The direction is measured from the kicking foot's
+    forward axis toward the support foot (deg: +90 for the right foot kicking to the left), so
+    that one table serves both feet. Values left out are those of `table1` (the 0 deg kick)."""
+
+    inward_deg: float = Field(ge=-180, le=180)
+    a: float | None = Field(default=None, gt=0)
+    b: float | None = Field(default=None, ge=0)
+    hP0: float | None = Field(default=None, ge=0)
+    hP1: float | None = Field(default=None, ge=0)
+    hP2: float | None = Field(default=None, ge=0)
+    hP3: float | None = Field(default=None, ge=0)
+    duration_s: float | None = Field(default=None, gt=0)
+    strike_shift_m: float | None = None
 
 
 class Phases(Strict):
@@ -29,6 +49,8 @@ class Phases(Strict):
     raise_s: float = Field(gt=0)
     return_s: float = Field(gt=0)
     unraise_s: float = Field(gt=0)
+    unraise_foot_share: float = Field(gt=0, lt=1, description="of UnRaise spent putting the foot "
+                                      "down before the CoM moves back between the feet")
     lift_height_m: float = Field(gt=0, description="of the sole while the foot is carried")
     pelvis_height_m: float = Field(gt=0, description="above the support sole in single support")
     command_lead_s: float = Field(ge=0, description="targets sent this far ahead in single support")
@@ -45,6 +67,8 @@ class StabilitySpec(Strict):
     tilt_step_deg: float = Field(gt=0)
     tilt_max_deg: float = Field(ge=0)
     release_fraction: float = Field(ge=0, le=1)
+    ankle_gain: float = Field(ge=0, description="support ankle turn per torso tilt (rad/rad)")
+    ankle_damping_s: float = Field(ge=0, description="... per torso tilt rate (rad per rad/s)")
 
     @model_validator(mode="after")
     def _release_above_required(self) -> "StabilitySpec":
@@ -89,6 +113,8 @@ class PowerPoint(Strict):
 
 class KickSpec(Strict):
     table1: Table1
+    table1_by_direction: list[Table1Override] = Field(
+        default_factory=list, description="Table 1 for other directions, interpolated between")
     curve: Literal["linear", "quadratic", "cubic"]
     time_law: Literal["linear", "smoothstep", "minimum_jerk"]
     phases: Phases
@@ -101,6 +127,14 @@ class KickSpec(Strict):
         distances = [p.distance_m for p in self.power]
         if distances != sorted(distances):
             raise ValueError("power: points must be in increasing distance_m")
+        return self
+
+    @model_validator(mode="after")
+    def _directions_sorted(self) -> "KickSpec":
+        directions = [o.inward_deg for o in self.table1_by_direction]
+        if directions != sorted(set(directions)) or 0.0 in directions:
+            raise ValueError("table1_by_direction: inward_deg must increase, without 0 (that is "
+                             "table1)")
         return self
 
 

@@ -10,8 +10,8 @@ import pytest
 from behaviors.kick.body import KickBody, rot_z, transform, yaw_of
 from behaviors.kick.phases import ORDER, Phase, inverse_time_law, next_phase, time_law
 from behaviors.kick.planner import KickPlanner, Refusal, kick_curve, polygon_distance, strike_point
-from behaviors.kick.power import table1_for_distance
-from configs import CONFIG_DIR, load
+from behaviors.kick.power import table1_for, table1_for_direction, table1_for_distance
+from configs import CONFIG_DIR, ConfigError, load
 from configs.kick_schema import KickSpec
 
 BALL_RADIUS = 0.042
@@ -44,6 +44,49 @@ def test_strike_point_picks_the_face_of_the_foot(body):
     assert left[1] == pytest.approx(sole[:, 1].max())
     assert heel[0] == pytest.approx(sole[:, 0].min())
     assert front[1] == pytest.approx(sole[:, 1].mean())
+
+
+def test_strike_point_moves_along_its_face_and_stays_on_it(body):
+    sole = body.soles["right"]
+    side = strike_point(sole, math.radians(90), 0.01, shift_m=0.03)
+    assert side[1] == pytest.approx(sole[:, 1].max())
+    assert side[0] == pytest.approx(sole[:, 0].mean() + 0.03)
+    to_the_end = strike_point(sole, math.radians(-90), 0.01, shift_m=1.0)
+    assert to_the_end[0] == pytest.approx(sole[:, 0].max() - 0.015)  # kept on the face
+    inner_right = strike_point(sole, 0.0, 0.01, shift_m=0.01, inner_side=1.0)
+    inner_left = strike_point(body.soles["left"], 0.0, 0.01, shift_m=0.01, inner_side=-1.0)
+    assert inner_right[1] == pytest.approx(sole[:, 1].mean() + 0.01)
+    assert inner_left[1] == pytest.approx(body.soles["left"][:, 1].mean() - 0.01)
+    assert inner_right[0] == pytest.approx(sole[:, 0].max())
+
+
+def test_table1_by_direction_is_interpolated_and_held_beyond_the_last_entry(spec):
+    by = {o.inward_deg: o for o in spec.table1_by_direction}
+    assert table1_for_direction(spec, 0.0) == spec.table1
+    lateral = table1_for_direction(spec, 90.0)
+    assert lateral.a == pytest.approx(by[90.0].a)
+    assert table1_for_direction(spec, 120.0).a == pytest.approx(by[90.0].a)
+    halfway = table1_for_direction(spec, 22.5)
+    expected = (spec.table1.a + (by[45.0].a if by[45.0].a is not None else spec.table1.a)) / 2
+    assert halfway.a == pytest.approx(expected)
+    # Values an entry leaves out are table1's.
+    assert table1_for_direction(spec, 45.0).hP0 == pytest.approx(spec.table1.hP0 if by[45.0].hP0 is None else by[45.0].hP0)
+    # Power scales a direction's values by the forward kick's ratios.
+    far = table1_for(spec, 90.0, spec.power[-1].distance_m)
+    assert far.duration_s == pytest.approx(
+        lateral.duration_s * spec.power[-1].duration_s / spec.table1.duration_s)
+
+
+def test_table1_by_direction_must_be_sorted_and_leave_0_to_table1(tmp_path, spec):
+    import yaml
+
+    data = spec.model_dump(mode="json")
+    for bad in ([{"inward_deg": 45}, {"inward_deg": -45}], [{"inward_deg": 0, "a": 0.1}]):
+        data["table1_by_direction"] = bad
+        path = tmp_path / "kick.yaml"
+        path.write_text(yaml.safe_dump(data))
+        with pytest.raises(ConfigError, match="table1_by_direction"):
+            load(KickSpec, path)
 
 
 def test_kick_curve_runs_from_a_behind_the_ball_to_b_past_it(spec):
@@ -164,3 +207,33 @@ def test_a_kick_is_repeatable_with_its_seed():
     first, second = (run_kick_trial(KickTrial(ball_xy=(0.17, -0.04), direction_deg=0.0, seed=11))
                      for _ in range(2))
     assert first == second
+
+
+def test_unraise_puts_the_foot_down_before_moving_the_com(spec, body):
+    from behaviors.kick.omni_kick import OmniKick
+
+    kick = OmniKick(spec, body, BALL_RADIUS)
+    share = spec.phases.unraise_foot_share
+    foot, com = kick._unraise_progress(share)
+    assert foot == pytest.approx(1.0) and com == 0.0
+    assert kick._unraise_progress(0.5 * share)[1] == 0.0
+    assert kick._unraise_progress(1.0) == pytest.approx((1.0, 1.0))
+
+
+def test_ankle_strategy_turns_the_support_ankle_against_the_torso_tilt(spec, body):
+    """A torso rolled toward -y (positive roll) tipping over the support foot: the support
+    ankle roll grows, which moves the body above it back toward +y; pitch likewise."""
+    from types import SimpleNamespace
+
+    from agent.interface import JOINT_INDEX, JOINT_NAMES
+    from behaviors.kick.omni_kick import OmniKick
+
+    kick = OmniKick(spec, body, BALL_RADIUS)
+    kick.support = "left"
+    tilted = SimpleNamespace(orientation=SimpleNamespace(roll_pitch=(0.05, -0.02)),
+                             gyro_radps=np.array([0.1, 0.0, 0.0]))
+    joints = kick._ankle_strategy(np.zeros(len(JOINT_NAMES)), tilted, 1.0)
+    st = spec.stability
+    assert joints[JOINT_INDEX["LAnkleRoll"]] == pytest.approx(st.ankle_gain * 0.05 + st.ankle_damping_s * 0.1)
+    assert joints[JOINT_INDEX["LAnklePitch"]] == pytest.approx(st.ankle_gain * -0.02)
+    assert joints[JOINT_INDEX["RAnkleRoll"]] == 0.0

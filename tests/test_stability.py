@@ -87,3 +87,19 @@ def test_arm_opens_first_then_hip_and_ankle_roll_tilt():
     assert c.margin_m == pytest.approx(0.005)
     c = controller.update(np.array([0.5, 0.5]), SQUARE, toward=1.0)  # safe again: release
     assert c.arm_opening_rad == pytest.approx(0.1) and c.tilt_rad == pytest.approx(0.015)
+
+
+def test_com_past_the_outer_edge_opens_the_other_arm_and_tilts_back_inward():
+    """Left foot supporting (outer side +y): a CoM thrown past the outer edge must move -y, so
+    the support-side arm (which would push it further out) stays in and the other one opens."""
+    controller = StabilityController(LIMITS)
+    past_outer_edge = np.array([0.5, 1.01])
+    for _ in range(4):
+        c = controller.update(past_outer_edge, SQUARE, toward=-1.0, outward=1.0)
+    assert c.arm_opening_rad == pytest.approx(-0.2) and c.tilt_rad == 0.0
+    for _ in range(2):
+        c = controller.update(past_outer_edge, SQUARE, toward=-1.0, outward=1.0)
+    assert c.tilt_rad == pytest.approx(-0.02)
+    # The CoM then needs to move outward again: the arm swings back through zero first.
+    c = controller.update(np.array([0.5, 0.005]), SQUARE, toward=1.0, outward=1.0)
+    assert c.arm_opening_rad == pytest.approx(-0.15) and c.tilt_rad == pytest.approx(-0.02)

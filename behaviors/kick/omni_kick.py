@@ -22,11 +22,11 @@ from behaviors.kick.body import KickBody, Posture, other, rot_z, transform, yaw_
 from behaviors.kick.phases import (SINGLE_SUPPORT, Phase, inverse_time_law, next_phase,
                                    time_law)
 from behaviors.kick.planner import KickPlan, KickPlanner, Refusal, wrap
-from behaviors.kick.power import table1_for_distance
+from behaviors.kick.power import table1_for
 from behaviors.motion.bezier import BezierCurve, CompositePath
 from behaviors.motion.stability import StabilityController, StabilityLimits
 from behaviors.stand import minimum_jerk
-from configs.kick_schema import KickSpec
+from configs.kick_schema import KickSpec, Table1
 
 if TYPE_CHECKING:
     from world_model.world_model import WorldModel
@@ -78,9 +78,9 @@ class OmniKick(Behavior):
         self.log = KickLog()
         self.plan = None
         self.stability.reset()
-        self.table1 = (self.spec.table1 if distance_m is None else
-                       table1_for_distance(self.spec.table1, self.spec.power, distance_m))
+        self.distance_m = distance_m
         self.direction_robot = math.radians(direction_deg)
+        self.table1 = self._table1_for("right")  # for the timing of the first plan
         self.start_joints = world.joint_angles.copy()
         self._time_s = self._phase_start = world.time_s
         self.phase = Phase.LEAN  # for the timing of the first plan
@@ -122,6 +122,7 @@ class OmniKick(Behavior):
     def _plan_with_support(self, world: "WorldModel", support: str) -> Refusal | None:
         p = self.spec.planning
         self.support = support
+        self.table1 = self._table1_for(other(support))
         self.pelvis_start, self.home = self.body.frames_from_joints(support, self.start_joints)
         self.robot_in_s = self._robot_frame_in_s(self.pelvis_start)
         lean_pelvis = self.pelvis_start.copy()
@@ -137,6 +138,11 @@ class OmniKick(Behavior):
             return plan
         self.plan = self.log.plan = plan
         return None
+
+    def _table1_for(self, kicking: str) -> Table1:
+        """Table 1 for this kick's direction and distance, kicked with the `kicking` foot."""
+        inward = math.degrees(self.direction_robot) * (1.0 if kicking == "right" else -1.0)
+        return table1_for(self.spec, inward, self.distance_m)
 
     def _robot_frame_in_s(self, pelvis: np.ndarray) -> np.ndarray:
         """The robot frame (ground below the pelvis, x along the torso's heading) in S."""
@@ -224,11 +230,12 @@ class OmniKick(Behavior):
             sole[:2, 3] += self._lateral_correction * self._across
         elif self.phase == Phase.RETURN:
             sole, anchor = plan.sole_on_return_curve(time_law("smoothstep", s)), None
-        else:  # UnRaise: foot down, CoM back between the feet
+        else:  # UnRaise: foot down, then the CoM back between the feet
+            foot_down, com_back = self._unraise_progress(s)
             above = plan.sole_on_return_curve(1.0)
-            sole = self._blend(above, self.home, u)
-            pelvis = self._blend(previous, self.pelvis_start, u)
-            target = self._unraise_com + u * (self.com_start - self._unraise_com)
+            sole = self._blend(above, self.home, foot_down)
+            pelvis = self._blend(previous, self.pelvis_start, com_back)
+            target = self._unraise_com + com_back * (self.com_start - self._unraise_com)
             return self.body.solve(self.support, pelvis, sole, self.start_joints, target,
                                    p.com_iterations, p.yaw_iterations)
         posture = self.body.solve(self.support, previous, sole, self.start_joints,
@@ -236,6 +243,15 @@ class OmniKick(Behavior):
                                   anchor=anchor)
         self._last_pelvis = posture.pelvis
         return posture
+
+    def _unraise_progress(self, s: float) -> tuple[float, float]:
+        """(foot, CoM) progress in [0, 1] at fraction s of UnRaise. The foot goes down first,
+        the CoM staying over the support foot; the CoM moves back between the feet only once
+        the foot carries weight: shifting it earlier tips the robot over the foot in the air."""
+        share = self.spec.phases.unraise_foot_share
+        foot = minimum_jerk(min(1.0, s / share))
+        com = minimum_jerk(max(0.0, (s - share) / (1.0 - share)))
+        return foot, com
 
     def _correct_foot(self, world: "WorldModel", s: float) -> None:
         """During the Kick phase, steer the commanded foot against where it really is over the
@@ -274,24 +290,47 @@ class OmniKick(Behavior):
         joints = posture.joints.copy()
         if self.phase == Phase.UNRAISE:  # the foot is still up at first: fade the help out
             c = self.stability.correction
-            fade = 1.0 - minimum_jerk((world.time_s - self._phase_start) / self._duration(Phase.UNRAISE))
+            s = (world.time_s - self._phase_start) / self._duration(Phase.UNRAISE)
+            fade = 1.0 - self._unraise_progress(s)[1]
+            joints = self._ankle_strategy(joints, world, fade)
             return self._apply_correction(joints, fade * c.arm_opening_rad, fade * c.tilt_rad)
         if self.phase not in SINGLE_SUPPORT:
             return joints
+        if self.phase != Phase.KICK:  # in the swing it would move the striking foot off its path
+            joints = self._ankle_strategy(joints, world, 1.0)
         com = self.body.measured_com_xy(self.support, world.joint_angles,
                                         world.orientation.rotation)
         polygon = self.body.soles[self.support]
         toward = 1.0 if polygon[:, 1].mean() > com[1] else -1.0
-        c = self.stability.update(com, polygon, toward)
+        outward = 1.0 if self.support == "left" else -1.0
+        c = self.stability.update(com, polygon, toward, outward)
         self.log.margins.append((world.time_s, c.margin_m))
         return self._apply_correction(joints, c.arm_opening_rad, c.tilt_rad)
 
+    def _ankle_strategy(self, joints: np.ndarray, world: "WorldModel", weight: float) -> np.ndarray:
+        """Turn the support ankle against the torso's measured tilt (IMU): roll and pitch
+        times the gain, plus their rates times the damping. The plan keeps the torso upright,
+        so any tilt is the robot starting to tip over its foot; the CoM check above acts only
+        once the CoM has moved, this acts as the tilt begins."""
+        st = self.spec.stability
+        roll, pitch = world.orientation.roll_pitch
+        rate = world.gyro_radps
+        prefix = "L" if self.support == "left" else "R"
+        joints[JOINT_INDEX[prefix + "AnkleRoll"]] += weight * (
+            st.ankle_gain * roll + st.ankle_damping_s * rate[0])
+        joints[JOINT_INDEX[prefix + "AnklePitch"]] += weight * (
+            st.ankle_gain * pitch + st.ankle_damping_s * rate[1])
+        return joints
+
     def _apply_correction(self, joints: np.ndarray, arm_rad: float, tilt_rad: float) -> np.ndarray:
-        """Open the support-side arm by `arm_rad` and tilt the support hip and ankle roll."""
-        prefix, outward = ("L", 1.0) if self.support == "left" else ("R", -1.0)
-        joints[JOINT_INDEX[prefix + "ShoulderRoll"]] += outward * arm_rad
-        joints[JOINT_INDEX[prefix + "HipRoll"]] += tilt_rad
-        joints[JOINT_INDEX[prefix + "AnkleRoll"]] += tilt_rad
+        """Open an arm by |arm_rad| (the support-side one when positive, the other when
+        negative) and tilt the support hip and ankle roll by `tilt_rad`."""
+        side = self.support if arm_rad >= 0.0 else other(self.support)
+        prefix, outward = ("L", 1.0) if side == "left" else ("R", -1.0)
+        joints[JOINT_INDEX[prefix + "ShoulderRoll"]] += outward * abs(arm_rad)
+        support = "L" if self.support == "left" else "R"
+        joints[JOINT_INDEX[support + "HipRoll"]] += tilt_rad
+        joints[JOINT_INDEX[support + "AnkleRoll"]] += tilt_rad
         return joints
 
     # --- replanning -----------------------------------------------------------------------

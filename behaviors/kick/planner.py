@@ -82,9 +82,15 @@ def wrap(angle: float) -> float:
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
-def strike_point(polygon: np.ndarray, foot_orientation: float, face_height: float) -> np.ndarray:
+FACE_EDGE_M = 0.015  # a shifted striking point stays this far from the ends of its face
+
+
+def strike_point(polygon: np.ndarray, foot_orientation: float, face_height: float,
+                 shift_m: float = 0.0, inner_side: float = 1.0) -> np.ndarray:
     """Where the ray from the sole's centre toward `foot_orientation` leaves the sole's
-    bounding rectangle (the sole box), at `face_height` above the sole (sole frame, m)."""
+    bounding rectangle (the sole box), at `face_height` above the sole (sole frame, m). It is
+    then moved `shift_m` along the face (within it): toward the toes on a side face, toward the
+    inner side (y sign `inner_side`: +1 for the right foot) on the front face."""
     centre = polygon.mean(axis=0)
     direction = np.array([math.cos(foot_orientation), math.sin(foot_orientation)])
     lo, hi = polygon.min(axis=0), polygon.max(axis=0)
@@ -92,6 +98,10 @@ def strike_point(polygon: np.ndarray, foot_orientation: float, face_height: floa
         reach = np.where(np.abs(direction) > 1e-12,
                          np.maximum((lo - centre) / direction, (hi - centre) / direction), np.inf)
     xy = centre + direction * float(reach.min())
+    if abs(direction[1]) > abs(direction[0]):  # a side face
+        xy[0] = float(np.clip(xy[0] + shift_m, lo[0] + FACE_EDGE_M, hi[0] - FACE_EDGE_M))
+    elif direction[0] > 0.0:  # the front face
+        xy[1] = float(np.clip(xy[1] + inner_side * shift_m, lo[1] + FACE_EDGE_M, hi[1] - FACE_EDGE_M))
     return np.array([xy[0], xy[1], face_height])
 
 
@@ -135,18 +145,23 @@ class KickPlanner:
         start_yaw = float(np.arctan2(kick_sole[1, 0], kick_sole[0, 0]))
         # Least foot turning first: the turn the shared HipYawPitch must make.
         candidates.sort(key=lambda fo: abs(wrap(direction - fo - start_yaw)))
+        # The part of the face that strikes: the configured point, its mirror on the other
+        # side of the face's centre, the centre.
+        shifts = [table1.strike_shift_m] + ([-table1.strike_shift_m, 0.0] if table1.strike_shift_m else [])
         reasons = []
         for scale in self.spec.planning.run_scales:
             scaled = self._shortened(table1, scale)
             for fo in candidates:
-                plan = self._plan_with(support, kick_sole, ball, direction, scaled, fo, start_yaw)
-                problem = self._check_and_route(plan, pelvis, joints)
-                if problem is None:
-                    if scale != 1.0:
-                        plan.notes.append(f"curve shortened to {scale:.0%} to fit the workspace")
-                    return plan
-                if scale == self.spec.planning.run_scales[0]:
-                    reasons.append(f"footOrientation {math.degrees(fo):.0f} deg: {problem}")
+                for shift in shifts:
+                    shifted = scaled.model_copy(update={"strike_shift_m": shift})
+                    plan = self._plan_with(support, kick_sole, ball, direction, shifted, fo, start_yaw)
+                    problem = self._check_and_route(plan, pelvis, joints)
+                    if problem is None:
+                        if scale != 1.0:
+                            plan.notes.append(f"curve shortened to {scale:.0%} to fit the workspace")
+                        return plan
+                    if scale == self.spec.planning.run_scales[0] and shift == shifts[0]:
+                        reasons.append(f"footOrientation {math.degrees(fo):.0f} deg: {problem}")
         return Refusal("no foot orientation gives a feasible path, even with the curve shortened "
                        "(full length: " + "; ".join(reasons) + ")")
 
@@ -169,7 +184,8 @@ class KickPlanner:
     def _plan_with(self, support: str, kick_sole: np.ndarray, ball: np.ndarray, direction: float,
                    table1: Table1, fo: float, start_yaw: float) -> KickPlan:
         kick_side = other(support)
-        strike = strike_point(self.body.soles[kick_side], fo, self.face_height)
+        strike = strike_point(self.body.soles[kick_side], fo, self.face_height,
+                              table1.strike_shift_m, 1.0 if kick_side == "right" else -1.0)
         curve, contact = kick_curve(ball, direction, table1, DEGREES[self.spec.curve],
                                     self.ball_radius)
         foot_yaw = wrap(direction - fo)

@@ -10,6 +10,10 @@ Two parts:
   estimated from the IMU, is compared with the support sole; while it is outside (or inside by
   less than the margin) the arm on the support side opens step by step, and when the arm is
   fully open the support leg's hip roll and ankle roll tilt the robot over the foot.
+  The paper opens the support-side arm because the CoM usually leaves the sole on its inner
+  side, toward the kicking leg. A kick across the body can throw it over the outer edge, where
+  that arm would push it further out: there the other arm opens instead, and the tilt leans
+  the robot back inward.
 
 Frames: the support frame is the support sole frame (origin on the sole's bottom face, x toward
 the toes, z up out of the sole); polygons are (N, 2) counter-clockwise corners in metres.
@@ -97,7 +101,10 @@ class StabilityLimits:
 
 @dataclass
 class StabilityCorrection:
-    """Joint offsets (rad) to add to the planned targets this cycle, and the margin (m)."""
+    """Joint offsets (rad) to add to the planned targets this cycle, and the margin (m).
+
+    arm_opening_rad > 0 opens the support-side arm, < 0 the other arm; tilt_rad is added to the
+    support leg's hip roll and ankle roll (positive moves the CoM toward +y)."""
 
     arm_opening_rad: float = 0.0
     tilt_rad: float = 0.0
@@ -116,21 +123,25 @@ class StabilityController:
         self._arm, self._tilt = 0.0, 0.0
         self.correction = StabilityCorrection()
 
-    def update(self, com_xy: np.ndarray, polygon: np.ndarray, toward: float
-               ) -> StabilityCorrection:
+    def update(self, com_xy: np.ndarray, polygon: np.ndarray, toward: float,
+               outward: float = 1.0) -> StabilityCorrection:
         """One cycle. `com_xy` is the CoM's ground projection in the support frame, `polygon`
         the support sole there, `toward` the sign (+1 or -1) of the y direction in which the
-        tilt must push the CoM (toward the support foot's centre)."""
+        CoM must move (toward the support foot's centre), `outward` the sign of y on the
+        support foot's outer side (+1 for the left foot)."""
         lim = self.limits
         margin = polygon_margin(com_xy, polygon)
         if margin < lim.required_margin_m:
-            if self._arm < lim.arm_max_rad:
-                self._arm = min(lim.arm_max_rad, self._arm + lim.arm_step_rad)
+            arm_sign = toward * outward  # +1: the support-side arm helps, -1: the other one
+            if self._arm * arm_sign < lim.arm_max_rad:
+                self._arm = float(np.clip(self._arm + lim.arm_step_rad * arm_sign,
+                                          -lim.arm_max_rad, lim.arm_max_rad))
             else:
-                self._tilt = min(lim.tilt_max_rad, self._tilt + lim.tilt_step_rad)
+                self._tilt = float(np.clip(self._tilt + lim.tilt_step_rad * toward,
+                                           -lim.tilt_max_rad, lim.tilt_max_rad))
         elif margin > lim.release_margin_m:
             keep = 1.0 - lim.release_fraction
             self._arm, self._tilt = self._arm * keep, self._tilt * keep
-        self.correction = StabilityCorrection(self._arm, self._tilt * toward, margin,
+        self.correction = StabilityCorrection(self._arm, self._tilt, margin,
                                               (float(com_xy[0]), float(com_xy[1])))
         return self.correction
