@@ -6,8 +6,8 @@ walk:
   limits:
     max_forward_mps: 0.35
     max_backward_mps: 0.25
-    max_sideways_mps: 0.15
-    max_turn_radps: 1.2
+    max_sideways_mps: 0.2
+    max_turn_radps: 1.4
     acceleration_mps2: 0.5
     angular_acceleration_radps2: 1.0
     deceleration_factor: 1.5     # deceleration = this x acceleration
@@ -50,7 +50,7 @@ walk:
   balance:
     gyro_filter: 0.5             # low-pass: weight of the new sample
     ankle_pitch_per_radps: 0.03
-    ankle_roll_per_radps: 0.015
+    ankle_roll_per_radps: 0.07
     ankle_roll_sideways_extra_per_radps: 0.0  # added in proportion to the sideways speed
     hip_pitch_per_radps: 0
     hip_roll_per_radps: 0
@@ -100,8 +100,8 @@ bench:
   # Commands tried for each maximum (the highest measured speed without a fall is reported).
   forward_commands_mps: [0.3, 0.33, 0.35]
   backward_commands_mps: [0.2, 0.25]
-  sideways_commands_mps: [0.13, 0.14, 0.15]
-  turn_commands_radps: [1.0, 1.1, 1.2]
+  sideways_commands_mps: [0.15, 0.175, 0.2]
+  turn_commands_radps: [1.2, 1.3, 1.4]
   soak_s: 300.0                  # random-command soak (--soak-s shortens it)
   soak_change_min_s: 2.0         # a new random command every 2 to 5 s ...
   soak_change_max_s: 5.0
