@@ -14,7 +14,7 @@ table1:
   hP3: 0.05
   duration_s: 0.25
   foot_orientation_deg: auto
-  strike_shift_m: 0.015  # ours: the front face strikes a little toward the big toe (clear of the support foot)
+  strike_shift_m: 0.0   # ours: where on its face the foot strikes (see planning.other_strike_shifts_m)
 
 # Table 1 for other directions (the paper tuned its parameters by hand for each test). The
 # direction is measured from the kicking foot's forward axis toward the support foot (+90: the
@@ -45,18 +45,22 @@ phases:
 # The paper's Stability module: while the CoM's ground projection is less than
 # required_margin_m inside the support sole, the support-side arm opens by arm_step_deg per
 # cycle up to arm_max_deg, then the support hip and ankle roll tilt by tilt_step_deg per cycle.
+# The tilt is off (tilt_max_deg 0): it holds its lean once the danger has passed, and in
+# `bench kick` across the body (+45, +90 deg; 60 kicks, seeds 0 and 1) it made falls twice as
+# likely (24 against 11 with arm and ankle strategy only). Without the arm: 21.
 stability:
   required_margin_m: 0.02
   release_margin_m: 0.03
   arm_step_deg: 5.0
   arm_max_deg: 45.0
   tilt_step_deg: 1.0
-  tilt_max_deg: 10.0
+  tilt_max_deg: 0.0
   release_fraction: 0.05
-  # Not in the paper: an ankle strategy on the IMU. In single support the support ankle turns
-  # against the torso's tilt (roll and pitch) and its rate.
-  ankle_gain: 0.5
-  ankle_damping_s: 0.05
+  # Not in the paper: an ankle strategy on the IMU. Outside the Kick phase (and fading out in
+  # UnRaise) the support ankle turns against the torso's tilt (roll and pitch) and its rate.
+  # Measured as above: gain 0 gave 32 falls, 0.15 gave 13, 0.3 gave 6, 0.5 gave 11, 0.8 gave 16.
+  ankle_gain: 0.3
+  ankle_damping_s: 0.03
 
 planning:
   candidate_orientations_deg: [0, 90, -90, 180]   # front, left side, right side, heel
@@ -64,11 +68,18 @@ planning:
   # phase's duration, so that the foot keeps its speed) are scaled by these factors in turn.
   run_scales: [1.0, 0.75, 0.5, 0.35, 0.25]
   min_kick_duration_s: 0.1   # a shortened Kick phase lasts at least this long
+  min_follow_through_m: 0.035  # b is not shortened below this (past the ball's near surface)
+  # Where Table 1's striking point does not fit, these are tried (m along the face: toward the
+  # toes on a side face, toward the big toe on the front, kept 1 cm from the face's ends): a
+  # ball near the support foot is struck with the inner part of the toes, one far out with the
+  # outer part.
+  other_strike_shifts_m: [0.0, 0.025, -0.025]
   path_check_points: 15       # points of each curve (raise, kick, return) checked with the IK
   # Where a flat sole is out of the joint limits the IK tilts it (position first). A tilt in
   # roll or pitch leaves a flat face's horizontal normal, and so the kick direction, unchanged;
   # it only moves the striking point a little.
-  max_sole_tilt_deg: 20.0     # on the kick curve
+  max_sole_tilt_deg: 20.0     # on the kick curve, within flat_sole_window of contact
+  flat_sole_window: 0.25      # (curve parameter) elsewhere on the curve max_carry_tilt_deg holds
   max_carry_tilt_deg: 25.0    # while the foot is carried to the curve start and back
   # The support foot's volume, as slabs along its length (sole frame): a low toe and the
   # heel with the ankle and shin above it. The kicking foot keeps foot_clearance_m away from

@@ -81,8 +81,14 @@ class PlanningSpec(Strict):
     candidate_orientations_deg: list[float] = Field(min_length=1)
     run_scales: list[Annotated[float, Field(gt=0, le=1)]] = Field(min_length=1)
     min_kick_duration_s: float = Field(gt=0)
+    min_follow_through_m: float = Field(ge=0, description="b is not shortened below this")
+    other_strike_shifts_m: list[float] = Field(
+        default_factory=list, description="striking points tried after Table 1's strike_shift_m")
     path_check_points: int = Field(ge=2)
-    max_sole_tilt_deg: float = Field(ge=0, description="accepted sole tilt on the kick curve")
+    max_sole_tilt_deg: float = Field(ge=0, description="accepted sole tilt on the kick curve "
+                                     "near contact")
+    flat_sole_window: float = Field(ge=0, le=1, description="curve parameter either side of "
+                                    "contact where max_sole_tilt_deg holds")
     max_carry_tilt_deg: float = Field(ge=0, description="accepted sole tilt while carried")
     support_foot_blocks: list["FootBlock"] = Field(
         min_length=1, description="the support foot's volume the kicking foot must keep out of")

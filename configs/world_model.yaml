@@ -110,6 +110,6 @@ head:
   # The targets never move faster than this: a fast head throws the walking robot off balance.
   max_speed_radps: 1.0
   scan_yaw_deg: 110.0
-  scan_pitch_deg: [20.0, 0.0]
+  scan_pitch_deg: [29.0, 0.0]   # first sweep as low as the head goes: a ball at the feet (0.14 m ahead) is in view
   max_yaw_deg: 119.0
   pitch_limits_deg: [-38.0, 29.0]

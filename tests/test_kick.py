@@ -52,7 +52,7 @@ def test_strike_point_moves_along_its_face_and_stays_on_it(body):
     assert side[1] == pytest.approx(sole[:, 1].max())
     assert side[0] == pytest.approx(sole[:, 0].mean() + 0.03)
     to_the_end = strike_point(sole, math.radians(-90), 0.01, shift_m=1.0)
-    assert to_the_end[0] == pytest.approx(sole[:, 0].max() - 0.015)  # kept on the face
+    assert to_the_end[0] == pytest.approx(sole[:, 0].max() - 0.01)  # kept on the face
     inner_right = strike_point(sole, 0.0, 0.01, shift_m=0.01, inner_side=1.0)
     inner_left = strike_point(body.soles["left"], 0.0, 0.01, shift_m=0.01, inner_side=-1.0)
     assert inner_right[1] == pytest.approx(sole[:, 1].mean() + 0.01)
@@ -237,3 +237,34 @@ def test_ankle_strategy_turns_the_support_ankle_against_the_torso_tilt(spec, bod
     assert joints[JOINT_INDEX["LAnkleRoll"]] == pytest.approx(st.ankle_gain * 0.05 + st.ankle_damping_s * 0.1)
     assert joints[JOINT_INDEX["LAnklePitch"]] == pytest.approx(st.ankle_gain * -0.02)
     assert joints[JOINT_INDEX["RAnkleRoll"]] == 0.0
+
+
+def test_a_shortened_curve_keeps_its_follow_through_and_foot_speed(lean, spec):
+    planner = lean[0]
+    t1 = spec.table1
+    short = planner._shortened(t1, 0.25)
+    assert short.a == pytest.approx(0.25 * t1.a)
+    assert short.b == pytest.approx(max(0.25 * t1.b, min(t1.b, spec.planning.min_follow_through_m)))
+    speed = (t1.a + t1.b) / t1.duration_s
+    assert (short.a + short.b) / short.duration_s == pytest.approx(speed) or \
+        short.duration_s == pytest.approx(min(t1.duration_s, spec.planning.min_kick_duration_s))
+
+
+def test_bench_kick_trials_use_the_trial_settings_of_the_given_bench_config(tmp_path):
+    import yaml
+
+    from configs import load
+    from sim.benchmarks.kick import jobs_for
+    from sim.kick_trial import BENCH_CONFIG, KickBenchSpec, KickTrial, trial_settings
+
+    data = yaml.safe_load(BENCH_CONFIG.read_text())
+    data["trial"]["timeout_s"] = 3.0
+    data["directions_deg"] = [0]
+    path = tmp_path / "bench.yaml"
+    path.write_text(yaml.safe_dump(data))
+    jobs = jobs_for(load(KickBenchSpec, path), seed=0, trials=1, params=None, bench_config=path)
+    assert {job["trial"]["bench_config"] for job in jobs} == {str(path)}
+    assert len(jobs) == len(data["positions"])
+    assert trial_settings(KickTrial(**jobs[0]["trial"])).timeout_s == 3.0
+    assert trial_settings(KickTrial((0.15, -0.05), 0.0)).timeout_s == load(
+        KickBenchSpec, BENCH_CONFIG).trial.timeout_s

@@ -82,7 +82,7 @@ def wrap(angle: float) -> float:
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
-FACE_EDGE_M = 0.015  # a shifted striking point stays this far from the ends of its face
+FACE_EDGE_M = 0.01  # a shifted striking point stays this far from the ends of its face
 
 
 def strike_point(polygon: np.ndarray, foot_orientation: float, face_height: float,
@@ -145,9 +145,9 @@ class KickPlanner:
         start_yaw = float(np.arctan2(kick_sole[1, 0], kick_sole[0, 0]))
         # Least foot turning first: the turn the shared HipYawPitch must make.
         candidates.sort(key=lambda fo: abs(wrap(direction - fo - start_yaw)))
-        # The part of the face that strikes: the configured point, its mirror on the other
-        # side of the face's centre, the centre.
-        shifts = [table1.strike_shift_m] + ([-table1.strike_shift_m, 0.0] if table1.strike_shift_m else [])
+        # The part of the face that strikes: the configured point first, then the others.
+        shifts = [table1.strike_shift_m] + [
+            a for a in self.spec.planning.other_strike_shifts_m if a != table1.strike_shift_m]
         reasons = []
         for scale in self.spec.planning.run_scales:
             scaled = self._shortened(table1, scale)
@@ -169,8 +169,12 @@ class KickPlanner:
         """Table 1 with the curve scaled by `scale` and the Kick phase's duration with it (down
         to the minimum duration), so that the foot keeps its speed as long as it can."""
         shortest = min(table1.duration_s, self.spec.planning.min_kick_duration_s)
-        return table1.model_copy(update={"a": table1.a * scale, "b": table1.b * scale,
-                                         "duration_s": max(table1.duration_s * scale, shortest)})
+        # The follow-through keeps a minimum: the servos lag the plan by a centimetre or two at
+        # kick speed, and a curve ending just past the ball's surface may never reach it.
+        b = max(table1.b * scale, min(table1.b, self.spec.planning.min_follow_through_m))
+        length = (table1.a * scale + b) / (table1.a + table1.b)
+        return table1.model_copy(update={"a": table1.a * scale, "b": b,
+                                         "duration_s": max(table1.duration_s * length, shortest)})
 
     def _refuse_early(self, support: str, ball: np.ndarray) -> Refusal | None:
         polygon = self.body.soles[support]
@@ -254,8 +258,13 @@ class KickPlanner:
         when the whole single-support motion is feasible, else what is wrong."""
         ts = np.linspace(0.0, 1.0, self.spec.planning.path_check_points)
         kick_poses = [plan.sole_on_kick_curve(t) for t in ts]
+        # The sole must be flat (up to the kick's tilt limit) only near contact, where its face
+        # meets the ball; before and after, it may tilt as much as while carried.
+        p = self.spec.planning
+        near_contact = np.abs(ts - plan.contact_fraction) <= p.flat_sole_window
+        tilts = np.where(near_contact, p.max_sole_tilt_deg, p.max_carry_tilt_deg)
         problem, after_kick, clearance = self._check_poses(plan, kick_poses, pelvis, joints,
-                                                           on_kick_curve=True)
+                                                           on_kick_curve=True, max_tilts_deg=tilts)
         if problem is not None:
             return f"kick curve: {problem}"
         home, first = plan.raise_curve(0.0), plan.sole_on_kick_curve(0.0)[:3, 3]
@@ -279,15 +288,19 @@ class KickPlanner:
         return None
 
     def _check_poses(self, plan: KickPlan, poses: list[np.ndarray], pelvis: np.ndarray,
-                     joints: np.ndarray, on_kick_curve: bool, ball_ahead: bool = False
+                     joints: np.ndarray, on_kick_curve: bool, ball_ahead: bool = False,
+                     max_tilts_deg: np.ndarray | None = None
                      ) -> tuple[str | None, np.ndarray, float]:
         """(problem or None, the last pelvis, the least clearance) for kicking sole poses: each
-        must be reachable with the sole tilted at most the limit, and clear of the support foot."""
+        must be reachable with the sole tilted at most its limit (`max_tilts_deg`, one per
+        pose; by default the carry limit), and clear of the support foot."""
         p = self.spec.planning
         target = self.com_target(plan.support)
-        max_tilt = math.radians(p.max_sole_tilt_deg if on_kick_curve else p.max_carry_tilt_deg)
+        if max_tilts_deg is None:
+            max_tilts_deg = np.full(len(poses), p.max_carry_tilt_deg)
         current, worst = pelvis, np.inf
         for k, sole in enumerate(poses):
+            max_tilt = math.radians(float(max_tilts_deg[k]))
             posture = self.body.solve(plan.support, current, sole, joints, target,
                                       p.com_iterations, p.yaw_iterations,
                                       anchor=plan.strike_offset if on_kick_curve else None)
