@@ -42,6 +42,7 @@ class KickTrial:
     noise: bool = True
     params_path: str | None = None
     record: str | None = None
+    bench_config: str | None = None  # the `trial` settings' file; configs/kick_bench.yaml if None
 
 
 def write_kick_params(spec) -> str:
@@ -54,6 +55,11 @@ def write_kick_params(spec) -> str:
     with os.fdopen(handle, "w") as out:
         yaml.safe_dump(spec.model_dump(mode="json"), out, sort_keys=False)
     return path
+
+
+def trial_settings(trial: KickTrial):
+    """The `trial` section (settle, rest and timeout settings) of the trial's bench config."""
+    return load(KickBenchSpec, trial.bench_config or BENCH_CONFIG).trial
 
 
 def run_trial_job(trial: dict) -> dict:
@@ -73,7 +79,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         from configs.kick_schema import KickSpec
 
         config.kick = load(KickSpec, trial.params_path)
-    t = load(KickBenchSpec, BENCH_CONFIG).trial
+    t = trial_settings(trial)
     decision = KickOnce(trial.direction_deg, trial.distance_m, trial.foot, t.settle_s,
                         t.max_ball_sigma_m)
     agent = Agent(config, decision=decision)

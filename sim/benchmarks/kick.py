@@ -45,7 +45,8 @@ def trial_seed(seed: int, *indices: int) -> int:
     return int(np.random.SeedSequence([seed, *indices]).generate_state(1)[0])
 
 
-def jobs_for(spec: KickBenchSpec, seed: int, trials: int, params: Path | None) -> list[dict]:
+def jobs_for(spec: KickBenchSpec, seed: int, trials: int, params: Path | None,
+             bench_config: Path | None = None) -> list[dict]:
     jobs = []
     for p, (name, xy) in enumerate(spec.positions.items()):
         for d, direction in enumerate(spec.directions_deg):
@@ -54,7 +55,8 @@ def jobs_for(spec: KickBenchSpec, seed: int, trials: int, params: Path | None) -
                 jitter = np.random.default_rng(s).uniform(-1, 1, 2) * spec.ball_jitter_m
                 trial = KickTrial(ball_xy=tuple(np.add(xy, jitter)), direction_deg=direction,
                                   foot=spec.foot, seed=s,
-                                  params_path=None if params is None else str(params))
+                                  params_path=None if params is None else str(params),
+                                  bench_config=None if bench_config is None else str(bench_config))
                 jobs.append({"position": name, "trial": asdict(trial)})
     return jobs
 
@@ -161,7 +163,7 @@ def run(args: argparse.Namespace) -> int:
     if args.params is not None:
         load(KickSpec, args.params)  # a bad file is reported before the pool starts
     trials = args.trials or spec.trials
-    jobs = jobs_for(spec, args.seed, trials, args.params)
+    jobs = jobs_for(spec, args.seed, trials, args.params, args.bench_config)
     results = run_many(run_job, jobs, args.workers, progress="kicks")
     out = summarise(results, spec)
     print_table(out["cells"])

@@ -50,7 +50,8 @@ def run(args: argparse.Namespace) -> int:
     nominal_xy = bench.nominal_xy
     grid = [(float(x), float(y)) for x in xs for y in ys] + [tuple(nominal_xy)]
     jobs = [asdict(KickTrial(ball_xy=xy, direction_deg=s.direction_deg, foot=bench.foot,
-                             seed=trial_seed(args.seed, i), params_path=str(params)))
+                             seed=trial_seed(args.seed, i), params_path=str(params),
+                             bench_config=str(args.bench_config)))
             for i, xy in enumerate(grid)]
     results = run_many(run_trial_job, jobs, args.workers, progress="grid")
     nominal, results = results[-1], results[:-1]
