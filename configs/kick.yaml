@@ -99,9 +99,10 @@ planning:
 
 # Kick power: a requested distance picks the Kick phase's duration and the curve lengths by
 # linear interpolation in this table (fitted by `run_agent.py bench kick-power --calibrate`,
-# seed 0, 4 kicks per duration, from position #2 toward 0 deg).
+# seed 0, 5 kicks per duration, from position #2 toward 0 deg; refitted after the soft ball
+# contact of configs/sim.yaml).
 power:
-  - {distance_m: 0.5, duration_s: 0.79, a: 0.08, b: 0.05}
-  - {distance_m: 1.0, duration_s: 0.345, a: 0.08, b: 0.05}
-  - {distance_m: 1.5, duration_s: 0.231, a: 0.08, b: 0.05}
-  - {distance_m: 2.0, duration_s: 0.14, a: 0.08, b: 0.05}
+  - {distance_m: 0.5, duration_s: 0.686, a: 0.08, b: 0.05}
+  - {distance_m: 1.0, duration_s: 0.415, a: 0.08, b: 0.05}
+  - {distance_m: 1.5, duration_s: 0.297, a: 0.08, b: 0.05}
+  - {distance_m: 2.0, duration_s: 0.247, a: 0.08, b: 0.05}

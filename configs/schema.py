@@ -172,6 +172,14 @@ class BallSpec(Strict):
     restitution: float = Field(ge=0, le=1)
     linear_damping: float = Field(ge=0)
     angular_damping: float = Field(ge=0)
+    contact_stiffness_npm: float | None = Field(
+        default=None, gt=0, description="soft contact (N/m); None: the rigid contact with the solver's ERP")
+    contact_damping_ratio: float = Field(default=0.7, gt=0, description="of the soft contact")
+
+    @property
+    def contact_damping_nspm(self) -> float:
+        """The soft contact's damping (N s/m) for its damping ratio on the ball's mass."""
+        return 2.0 * self.contact_damping_ratio * (self.contact_stiffness_npm * self.mass) ** 0.5
 
 
 class VisionNoiseSpec(Strict):

@@ -25,11 +25,19 @@ ball:
   radius: 0.042
   mass: 0.026
   lateral_friction: 0.6
-  rolling_friction: 0.0003
+  rolling_friction: 0.0007
   spinning_friction: 0.0003
   restitution: 0.5
   linear_damping: 0.05
   angular_damping: 0.05
+  # A soft contact (spring and damper) instead of the rigid one. With the rigid contact the
+  # solver pushes the ball out of the foot by contact_erp of its penetration per step, and a
+  # foot at 1 m/s penetrates up to 5 mm per step: the ball left at 1.0 to 1.55 times the foot's
+  # speed, at random (std 0.16; 0.03 with this contact). The damping ratio 0.2 gives a bounce
+  # like restitution 0.5 (which only a rigid contact uses); rolling friction is set so that a
+  # ball rolls as far as the rigid one did (0.0003): 1.28/2.28/2.94 m from 0.5/1.0/1.5 m/s.
+  contact_stiffness_npm: 300.0
+  contact_damping_ratio: 0.2
 
 sensors:
   enabled: true              # false switches every noise source off, for debugging

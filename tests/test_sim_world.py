@@ -58,12 +58,46 @@ def test_rolling_ball_slows_down_and_stops(world):
     assert world.ball_position()[2] == pytest.approx(0.042, abs=1e-3)
 
 
+def _ball_speed_after_a_push(world, gap_m: float, foot_speed: float = 1.0) -> float:
+    """The ball's top speed after a 0.3 kg box driven at foot_speed (m/s) meets it, the box
+    starting gap_m behind the ball's surface (a kicking foot, without the robot)."""
+    import pybullet as pb
+
+    c, r = world.client, world.sim.ball.radius
+    world.place_ball((0.0, 0.0))
+    box = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[0.05, 0.04, 0.015], physicsClientId=c)
+    foot = pb.createMultiBody(0, -1, -1, [-r - 0.05 - gap_m, 0, r], linkMasses=[0.3],
+                              linkCollisionShapeIndices=[box], linkVisualShapeIndices=[-1],
+                              linkPositions=[[0, 0, 0]], linkOrientations=[[0, 0, 0, 1]],
+                              linkInertialFramePositions=[[0, 0, 0]],
+                              linkInertialFrameOrientations=[[0, 0, 0, 1]], linkParentIndices=[0],
+                              linkJointTypes=[pb.JOINT_PRISMATIC], linkJointAxis=[[1, 0, 0]],
+                              physicsClientId=c)
+    pb.setJointMotorControl2(foot, 0, pb.VELOCITY_CONTROL, targetVelocity=foot_speed, force=50,
+                             physicsClientId=c)
+    top = 0.0
+    for _ in range(4):
+        world.step_cycle()
+        top = max(top, world.ball_velocity()[0])
+    pb.removeBody(foot, physicsClientId=c)
+    return top
+
+
+def test_a_kicked_ball_leaves_at_the_same_speed_wherever_the_physics_step_meets_it(world):
+    # With a rigid contact the solver's penetration recovery made the ball leave at 1.0 to
+    # 1.55 times the foot's speed, depending on how deep the foot had got within one step.
+    speeds = [_ball_speed_after_a_push(world, gap) for gap in np.linspace(0.001, 0.006, 6)]
+    assert np.std(speeds) < 0.05 and 1.0 < np.mean(speeds) < 1.5
+
+
 def test_ball_bounces_off_a_goal_post(world):
     post_y = world.field.goal.width / 2 + world.field.goal.post_radius
     world.place_ball((4.0, post_y), (3.0, 0.0))
+    back = []
     for _ in range(60):
         world.step_cycle()
-    assert world.ball_velocity()[0] < -0.2  # came back
+        back.append(world.ball_velocity()[0])
+    assert min(back) < -0.4  # came back (its forward spin then brakes it on the ground)
     assert world.ball_position()[0] < 4.5
 
 
