@@ -109,7 +109,7 @@ class Agent:
         self.decision.decide(self.world, self.behaviors)
         t2 = time.perf_counter()
         targets = self.behaviors.step(self.world)
-        if not getattr(self.behaviors.current, "owns_head", False):
+        if not self.behaviors.current.owns_head:
             targets = self.head.apply(targets, self.world)
         action = Action(joint_targets=targets, say=self.pending_say)
         self.pending_say = None

@@ -20,6 +20,7 @@ class Behavior(ABC):
     a behavior that never ends by itself and may be left at any time."""
 
     name: str = "behavior"
+    owns_head: bool = False  # True: the agent's head control leaves the head joints to it
 
     @abstractmethod
     def start(self, world: "WorldModel", **arguments) -> None:

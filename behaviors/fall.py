@@ -98,6 +98,7 @@ class SafeFall(Behavior):
     """Protective posture while falling; done once lying still (or after max_fall_s)."""
 
     name = "fall"
+    owns_head = True  # the posture sets the head
 
     def __init__(self, spec: FallSpec, max_velocity: np.ndarray, cycle_s: float = 0.02) -> None:
         self.spec = spec

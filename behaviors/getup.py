@@ -51,6 +51,7 @@ class KeyframeMotion:
 
 class GetUp(Behavior):
     name = "getup"
+    owns_head = True  # the keyframes move the head (its mass matters); no ball tracking
 
     def __init__(self, spec: GetupSpec, stand: StandSpec, max_velocity: np.ndarray) -> None:
         self.spec = spec
