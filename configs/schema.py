@@ -174,7 +174,14 @@ class BallSpec(Strict):
     angular_damping: float = Field(ge=0)
     contact_stiffness_npm: float | None = Field(
         default=None, gt=0, description="soft contact (N/m); None: the rigid contact with the solver's ERP")
-    contact_damping_ratio: float = Field(default=0.7, gt=0, description="of the soft contact")
+    contact_damping_ratio: float | None = Field(default=None, gt=0, description="of the soft contact")
+
+    @model_validator(mode="after")
+    def _soft_contact_is_whole(self) -> "BallSpec":
+        if (self.contact_stiffness_npm is None) != (self.contact_damping_ratio is None):
+            raise ValueError("contact_stiffness_npm and contact_damping_ratio: expected both "
+                             "(a soft contact) or neither (the rigid one)")
+        return self
 
     @property
     def contact_damping_nspm(self) -> float:

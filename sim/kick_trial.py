@@ -19,7 +19,7 @@ from agent.agent import Agent
 from agent.kick_decision import KickOnce
 from behaviors.kick.planner import wrap
 from configs import CONFIG_DIR, load, preset_path
-from configs.bench_schema import KickBenchSpec
+from configs.bench_schema import KickBenchSpec, TrialSpec
 from configs.schema import FieldSpec, SimSpec
 from sim.match import SIM_CONFIG, load_agent_config
 from sim.nao_urdf import load_body
@@ -57,7 +57,7 @@ def write_kick_params(spec) -> str:
     return path
 
 
-def trial_settings(trial: KickTrial):
+def trial_settings(trial: KickTrial) -> TrialSpec:
     """The `trial` section (settle, rest and timeout settings) of the trial's bench config."""
     return load(KickBenchSpec, trial.bench_config or BENCH_CONFIG).trial
 

@@ -67,3 +67,10 @@ def test_stand_posture_must_name_every_joint(tmp_path):
 def test_unknown_preset_lists_the_known_ones():
     with pytest.raises(ConfigError, match=r"unknown field preset 'moon' \(expected one of: sim3d, spl\)"):
         preset_path("field", "moon")
+
+
+def test_a_soft_ball_contact_needs_both_its_stiffness_and_damping(tmp_path):
+    text = (CONFIG_DIR / "sim.yaml").read_text().replace("  contact_damping_ratio: 0.2\n", "")
+    (tmp_path / "sim.yaml").write_text(text)
+    with pytest.raises(ConfigError, match=r"sim\.yaml: key 'ball'.*expected both"):
+        load(SimSpec, tmp_path / "sim.yaml")
