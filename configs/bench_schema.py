@@ -10,6 +10,7 @@ from configs.schema import Strict
 
 class SensitivitySpec(Strict):
     direction_deg: float
+    foot: Literal["left", "right"]
     x_range: tuple[float, float]
     y_range: tuple[float, float]
     step_m: float = Field(gt=0)

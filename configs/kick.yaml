@@ -39,8 +39,6 @@ phases:
   lift_height_m: 0.04
   pelvis_height_m: 0.21 # above the support sole in single support (stand: 0.229): more reach
   command_lead_s: 0.02  # the servos lag their targets: send each target this much earlier
-  yaw_feedback_gain: 1.0 # Kick phase: share of the measured foot yaw error corrected per cycle
-  lateral_feedback_gain: 1.0  # ... and of its drift across the kick direction
 
 # The paper's Stability module: while the CoM's ground projection is less than
 # required_margin_m inside the support sole, the support-side arm opens by arm_step_deg per
@@ -75,6 +73,15 @@ planning:
   # outer part.
   other_strike_shifts_m: [0.0, 0.025, -0.025]
   path_check_points: 15       # points of each curve (raise, kick, return) checked with the IK
+  # The motors have speed limits (configs/robot: 4.2 rad/s for the rolls and HipYawPitch,
+  # 6.4 rad/s for the pitches). A Kick phase that asks for more lags its path: across the
+  # body the hip roll was asked for 6.7 rad/s, the foot fell 3 cm behind and below its path,
+  # hit the ground and missed the ball. The Kick phase is lengthened until no joint is asked
+  # for more than this share of its limit (speeds averaged over the window; checked at the
+  # step, along the curve, with the time law).
+  joint_speed_fraction: 0.9
+  joint_speed_window_s: 0.03
+  joint_speed_step_s: 0.005
   # Where a flat sole is out of the joint limits the IK tilts it (position first). A tilt in
   # roll or pitch leaves a flat face's horizontal normal, and so the kick direction, unchanged;
   # it only moves the striking point a little.

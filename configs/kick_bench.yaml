@@ -13,11 +13,16 @@ nominal_position: pos2      # the forward kick's nominal place (kick power, Fig.
 directions_deg: [-90, -45, 0, 45, 90]
 trials: 10
 ball_jitter_m: 0.01          # each trial's ball start moves by up to this much (uniform, x and y)
-foot: right
+# The kick's computational part chooses the kicking foot (issue 4; the nearer foot first,
+# then the other): positions are named from the right foot, but a ball between the feet
+# kicked to the right (-45, -90 deg) is reached only by the left foot's inner side; the
+# right foot would have to start over the support foot. The table says which foot kicked.
+foot: auto
 # Fig. 8: one forward kick with fixed parameters over a grid of ball positions around the
 # kicking foot; x, y ranges (m, robot frame) and step.
 sensitivity:
   direction_deg: 0
+  foot: right                # one foot's sensitivity, as in Fig. 8
   x_range: [0.10, 0.22]
   y_range: [-0.12, 0.02]
   step_m: 0.02

@@ -54,8 +54,6 @@ class Phases(Strict):
     lift_height_m: float = Field(gt=0, description="of the sole while the foot is carried")
     pelvis_height_m: float = Field(gt=0, description="above the support sole in single support")
     command_lead_s: float = Field(ge=0, description="targets sent this far ahead in single support")
-    yaw_feedback_gain: float = Field(ge=0, le=1, description="per cycle, on the measured foot yaw")
-    lateral_feedback_gain: float = Field(ge=0, le=1, description="per cycle, on its sideways drift")
 
 
 class StabilitySpec(Strict):
@@ -85,6 +83,11 @@ class PlanningSpec(Strict):
     other_strike_shifts_m: list[float] = Field(
         default_factory=list, description="striking points tried after Table 1's strike_shift_m")
     path_check_points: int = Field(ge=2)
+    joint_speed_fraction: float = Field(gt=0, le=1, description="share of each joint's speed "
+                                        "limit the Kick phase may ask for")
+    joint_speed_window_s: float = Field(gt=0, description="joint speeds are averaged over this "
+                                        "(a servo catches up a one-step jump)")
+    joint_speed_step_s: float = Field(gt=0, description="time step of the joint speed check")
     max_sole_tilt_deg: float = Field(ge=0, description="accepted sole tilt on the kick curve "
                                      "near contact")
     flat_sole_window: float = Field(ge=0, le=1, description="curve parameter either side of "

@@ -142,6 +142,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         result["planned_strike"] = [(t, p.tolist()) for t, p in kick.log.planned_strike]
         result["strike_offset_m"] = None if kick.log.plan is None else kick.log.plan.strike_offset.tolist()
         result["support"] = None if kick.log.plan is None else kick.log.plan.support
+        result["phases"] = [(round(t, 3), name) for t, name in kick.log.phases]
     simulation.close()
     return result
 
@@ -159,7 +160,8 @@ def _estimate_error(agent, robot, world) -> float | None:
 
 
 def _trace_row(world, robot) -> dict:
-    """Ground truth of one cycle: each sole's pose in the other sole's frame (4x4), the ball."""
+    """Ground truth of one cycle: each sole's pose in the other sole's frame (4x4), the ball,
+    the torso's tilt and z axis, the CoM (world, m), the joint angles and their targets (rad)."""
     left, right = robot.link_pose("l_sole"), robot.link_pose("r_sole")
 
     def relative(a, b):
@@ -170,7 +172,10 @@ def _trace_row(world, robot) -> dict:
 
     return {"t": world.time_s, "ball": world.ball_position().tolist(),
             "right_in_left": relative(left, right), "left_in_right": relative(right, left),
-            "tilt_deg": math.degrees(robot.torso_tilt())}
+            "tilt_deg": math.degrees(robot.torso_tilt()),
+            "torso_z_axis": robot.torso_pose().rotation[:, 2].tolist(),
+            "com": robot.centre_of_mass().tolist(),
+            "joints": robot.joint_state()[0].tolist(), "targets": robot.joint_targets.tolist()}
 
 
 def _result(trial, kick, rest, moved, contact_time, fell, kicked_at, min_distance) -> dict:

@@ -138,6 +138,11 @@ class SimRobot:
         """Set the position targets (rad, JOINT_NAMES order), clipped to the joint limits."""
         self._target = np.clip(joint_targets, self._lower, self._upper)
 
+    @property
+    def joint_targets(self) -> np.ndarray:
+        """The motors' current targets (rad, JOINT_NAMES order), after clipping to the limits."""
+        return self._target.copy()
+
     def apply_motors(self) -> None:
         """Drive every motor toward its target for one physics step: a velocity command
         proportional to the position error, clamped to the joint's speed limit, applied with at

@@ -268,3 +268,42 @@ def test_bench_kick_trials_use_the_trial_settings_of_the_given_bench_config(tmp_
     assert trial_settings(KickTrial(**jobs[0]["trial"])).timeout_s == 3.0
     assert trial_settings(KickTrial((0.15, -0.05), 0.0)).timeout_s == load(
         KickBenchSpec, BENCH_CONFIG).trial.timeout_s
+
+
+def _plan_at(lean, spec, ball_s, direction_deg):
+    planner, posture, home = lean
+    plan = planner.plan("left", posture.pelvis, home, posture.joints,
+                        np.array([*ball_s, BALL_RADIUS]), math.radians(direction_deg),
+                        table1_for(spec, direction_deg))
+    assert not isinstance(plan, Refusal), plan
+    return planner, posture, plan
+
+
+def test_the_kick_phase_is_lengthened_to_the_joints_speed_limits(lean, spec):
+    """Across the body at Table 1's duration the hip and ankle rolls would be asked for more
+    than their 4.2 rad/s; the planner lengthens the Kick phase until they are not."""
+    planner, posture, plan = _plan_at(lean, spec, (0.15, -0.10), 45.0)
+    limits = spec.planning.joint_speed_fraction * planner.body.model.max_velocity
+    assert np.all(planner.kick_joint_speeds(plan, posture.pelvis, posture.joints) <= 1.02 * limits)
+    asked = table1_for(spec, 45.0).duration_s
+    assert plan.table1.duration_s > 1.2 * asked and any("lengthened" in n for n in plan.notes)
+    rushed = plan.table1.model_copy(update={"duration_s": asked})
+    plan.table1, lengthened = rushed, plan.table1
+    try:
+        assert np.any(planner.kick_joint_speeds(plan, posture.pelvis, posture.joints) > limits)
+    finally:
+        plan.table1 = lengthened
+
+
+def test_kick_postures_do_not_flip_between_neighbouring_curve_points(lean, spec):
+    """Where the kicking leg works at a joint limit (the curve's start for a ball between the
+    feet), solving each posture from the previous one's pelvis flipped the knee by 16 deg
+    every step; from kick_warm_start the joint path is continuous."""
+    planner, posture, plan = _plan_at(lean, spec, (0.15, -0.06), 0.0)
+    p = spec.planning
+    path = [planner.body.solve("left", plan.kick_warm_start(t), plan.sole_on_kick_curve(t),
+                               posture.joints, planner.com_target("left"), p.com_iterations,
+                               p.yaw_iterations, anchor=plan.strike_offset).joints
+            for t in np.linspace(0.0, 1.0, 81)]
+    steps = np.degrees(np.abs(np.diff(np.array(path), axis=0))).max(axis=1)
+    assert np.count_nonzero(steps > 5.0) <= 2, np.round(steps, 1)

@@ -84,7 +84,6 @@ class OmniKick(Behavior):
         self.start_joints = world.joint_angles.copy()
         self._time_s = self._phase_start = world.time_s
         self.phase = Phase.LEAN  # for the timing of the first plan
-        self._yaw_correction = self._lateral_correction = 0.0
         self._last_pelvis = None
         self._unraise_com = None
         refusal = self._ball_refusal(world)
@@ -202,7 +201,6 @@ class OmniKick(Behavior):
             if self.phase != Phase.LEAN:  # aborted: UnRaise begins now
                 s = 0.0
         if self.phase == Phase.KICK:
-            self._correct_foot(world, s)
             self.log.planned_strike.append((world.time_s, self.plan.kick_curve(
                 time_law(self.spec.time_law, s))))
         if self.phase in SINGLE_SUPPORT:  # lead the lagging servos along the fast motions
@@ -224,10 +222,8 @@ class OmniKick(Behavior):
             sole, anchor = plan.sole_on_raise_curve(time_law("smoothstep", s)), None
         elif self.phase == Phase.KICK:
             t = time_law(self.spec.time_law, s)
+            previous = plan.kick_warm_start(t)
             sole, anchor = plan.sole_on_kick_curve(t), plan.strike_offset
-            sole = sole.copy()
-            sole[:3, :3] = sole[:3, :3] @ rot_z(self._yaw_correction)
-            sole[:2, 3] += self._lateral_correction * self._across
         elif self.phase == Phase.RETURN:
             sole, anchor = plan.sole_on_return_curve(time_law("smoothstep", s)), None
         else:  # UnRaise: foot down, then the CoM back between the feet
@@ -252,26 +248,6 @@ class OmniKick(Behavior):
         foot = minimum_jerk(min(1.0, s / share))
         com = minimum_jerk(max(0.0, (s - share) / (1.0 - share)))
         return foot, com
-
-    def _correct_foot(self, world: "WorldModel", s: float) -> None:
-        """During the Kick phase, steer the commanded foot against where it really is over the
-        support foot (forward kinematics of the measured joints): its yaw, because the striking
-        face's normal sets the ball's direction, and its drift across the kick direction,
-        because the foot's sideways motion drags the ball along by friction. The fast swing
-        twists and bends the leg; the servos lag."""
-        _, kick_sole = self.body.frames_from_joints(self.support, world.joint_angles)
-        planned = self.plan.sole_on_kick_curve(time_law(self.spec.time_law, s))
-        ph = self.spec.phases
-        yaw_error = wrap(yaw_of(kick_sole) - self.plan.foot_yaw)
-        self._yaw_correction -= ph.yaw_feedback_gain * yaw_error
-        drift = float((kick_sole[:2, 3] - planned[:2, 3]) @ self._across)
-        self._lateral_correction -= ph.lateral_feedback_gain * drift
-
-    @property
-    def _across(self) -> np.ndarray:
-        """Unit vector across the kick direction, in the ground plane of S."""
-        d = self.plan.direction
-        return np.array([-math.sin(d), math.cos(d)])
 
     @staticmethod
     def _blend(a: np.ndarray, b: np.ndarray, u: float) -> np.ndarray:

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from behaviors.kick.body import KickBody, other, rot_z, transform
+from behaviors.kick.phases import time_law
 from behaviors.motion.bezier import DEGREES, BezierCurve, CompositePath
 from behaviors.motion.stability import convex_hull, polygon_margin
 from configs.kick_schema import KickSpec, Table1
@@ -48,6 +49,10 @@ class KickPlan:
     table1: Table1
     check_margin_m: float = 0.0
     notes: list[str] = field(default_factory=list)
+    # The pelvis (S) of the checked postures along the kick curve, at curve parameters
+    # kick_check_ts: each Kick posture is solved from their interpolation (kick_warm_start).
+    kick_check_ts: np.ndarray | None = None
+    kick_pelvises: list[np.ndarray] = field(default_factory=list)
 
     @property
     def kick(self) -> str:
@@ -63,6 +68,22 @@ class KickPlan:
         """Kicking sole pose (4x4, S) at parameter t of the Return phase."""
         yaw = self.foot_yaw + wrap(self.start_yaw - self.foot_yaw) * turning(t)
         return transform(rot_z(yaw), self.return_curve(t))
+
+    def kick_warm_start(self, t: float) -> np.ndarray:
+        """The pelvis (4x4, S) to solve the Kick posture at curve parameter t from: the checked
+        postures' pelvis, interpolated (position and yaw). Solving each posture from the
+        previous cycle's answer instead can flip between two postures every cycle where the
+        leg works at a joint limit (the knee by 16 deg); this start depends on t only."""
+        ts = self.kick_check_ts
+        k = int(np.clip(np.searchsorted(ts, t) - 1, 0, len(ts) - 2))
+        u = float(np.clip((t - ts[k]) / (ts[k + 1] - ts[k]), 0.0, 1.0))
+        a, b = self.kick_pelvises[k], self.kick_pelvises[k + 1]
+        yaw_a = float(np.arctan2(a[1, 0], a[0, 0]))
+        turn = wrap(float(np.arctan2(b[1, 0], b[0, 0])) - yaw_a)
+        out = a.copy()
+        out[:3, :3] = rot_z(u * turn) @ a[:3, :3]
+        out[:3, 3] = a[:3, 3] + u * (b[:3, 3] - a[:3, 3])
+        return out
 
     def sole_on_kick_curve(self, t: float) -> np.ndarray:
         """Kicking sole pose (4x4, S) with the striking point at kick_curve(t)."""
@@ -159,6 +180,7 @@ class KickPlanner:
                     if problem is None:
                         if scale != 1.0:
                             plan.notes.append(f"curve shortened to {scale:.0%} to fit the workspace")
+                        self._fit_to_joint_speeds(plan, pelvis, joints)
                         return plan
                     if scale == self.spec.planning.run_scales[0] and shift == shifts[0]:
                         reasons.append(f"footOrientation {math.degrees(fo):.0f} deg: {problem}")
@@ -250,6 +272,47 @@ class KickPlanner:
         lowest = min(b.height for b in planning.support_foot_blocks)
         return lowest + 2 * planning.foot_clearance_m
 
+    # --- timing ---------------------------------------------------------------------------
+
+    def kick_joint_speeds(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray
+                          ) -> np.ndarray:
+        """Peak speed (rad/s) of each joint (JOINT_NAMES order) in the Kick phase as planned:
+        the IK along the curve, sampled every `joint_speed_step_s` of the phase through the
+        time law. A joint's speed at a sample is the median of its step speeds over
+        `joint_speed_window_s` around it: a one-step jump of the IK solution (where a limit
+        starts to bind) is caught up by the servo in a step or two whatever the duration, a
+        sustained overspeed is not."""
+        p = self.spec.planning
+        duration = plan.table1.duration_s
+        steps = max(2, int(math.ceil(duration / p.joint_speed_step_s)))
+        trajectory = []
+        for s in np.linspace(0.0, 1.0, steps + 1):
+            t = time_law(self.spec.time_law, float(s))
+            posture = self.body.solve(plan.support, plan.kick_warm_start(t),
+                                      plan.sole_on_kick_curve(t), joints,
+                                      self.com_target(plan.support), p.com_iterations,
+                                      p.yaw_iterations, anchor=plan.strike_offset)
+            trajectory.append(posture.joints)
+        speeds = np.abs(np.diff(np.array(trajectory), axis=0)) / (duration / steps)
+        window = min(steps, max(1, int(round(p.joint_speed_window_s * steps / duration))))
+        medians = [np.median(speeds[k:k + window], axis=0) for k in range(steps - window + 1)]
+        return np.max(medians, axis=0)
+
+    def _fit_to_joint_speeds(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray) -> None:
+        """Lengthen the Kick phase so that no joint is asked for more than
+        `joint_speed_fraction` of its speed limit: a servo that cannot keep up leaves the foot
+        behind and below its path (the speeds scale as 1 / duration along the same path)."""
+        limits = self.spec.planning.joint_speed_fraction * self.body.model.max_velocity
+        planned = plan.table1.duration_s
+        for _ in range(2):  # the averaging window moves along the path with the duration
+            ratio = float(np.max(self.kick_joint_speeds(plan, pelvis, joints) / limits))
+            if ratio <= 1.0:
+                break
+            plan.table1 = plan.table1.model_copy(update={"duration_s": plan.table1.duration_s * ratio})
+        if plan.table1.duration_s > planned:
+            plan.notes.append(f"Kick phase lengthened from {planned:.3f} s to "
+                              f"{plan.table1.duration_s:.3f} s for the joints' speed limits")
+
     # --- checking -------------------------------------------------------------------------
 
     def _check_and_route(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray
@@ -263,6 +326,7 @@ class KickPlanner:
         p = self.spec.planning
         near_contact = np.abs(ts - plan.contact_fraction) <= p.flat_sole_window
         tilts = np.where(near_contact, p.max_sole_tilt_deg, p.max_carry_tilt_deg)
+        plan.kick_check_ts, plan.kick_pelvises = ts, []
         problem, after_kick, clearance = self._check_poses(plan, kick_poses, pelvis, joints,
                                                            on_kick_curve=True, max_tilts_deg=tilts)
         if problem is not None:
@@ -305,6 +369,8 @@ class KickPlanner:
                                       p.com_iterations, p.yaw_iterations,
                                       anchor=plan.strike_offset if on_kick_curve else None)
             current = posture.pelvis
+            if on_kick_curve:
+                plan.kick_pelvises.append(current)
             kick_solution = getattr(posture.legs, plan.kick)
             if not posture.reachable:
                 return f"point {k} is out of the leg's reach", current, worst

@@ -1,7 +1,7 @@
 """`bench kick`: the paper's Table 3 and Fig. 7 in the simulator, from noisy perception.
 
-Three ball positions (configs/kick_bench.yaml) x five directions x 10 trials, the right foot
-kicking from a free stance (no fixed base, no help). Each trial moves the ball start by up to
+Three ball positions (configs/kick_bench.yaml) x five directions x 10 trials, kicked from a
+free stance (no fixed base, no help) with the foot the kick chooses (named per cell). Each trial moves the ball start by up to
 `ball_jitter_m` and has its own seed for the sensor noise. Per cell, as in the paper: the mean
 and standard deviation of the rest positions, and the direction of the mean rest position.
 """
@@ -74,7 +74,9 @@ def cell_summary(results: list[dict], min_distance: float) -> dict:
     kicked = [r for r in results if r["kicked"] and r["distance_m"] >= min_distance]
     row = {"direction_deg": direction, "trials": len(results), "kicked_trials": len(kicked),
            "falls": sum(r["fell"] for r in results),
-           "refusals": sorted({r["reason"] for r in results if r["reason"]})}
+           "refusals": sorted({r["reason"] for r in results if r["reason"]}),
+           "feet": {foot: sum(r["foot"] == foot for r in kicked) for foot in ("left", "right")
+                    if any(r["foot"] == foot for r in kicked)}}
     if kicked:
         rest = 1000.0 * np.array([np.subtract(r["ball_rest_m"], r["ball_start_m"]) for r in kicked])
         mean = rest.mean(axis=0)
@@ -124,7 +126,8 @@ def print_table(cells: dict) -> None:
                    if theirs else "[paper: not kicked]")
             if "mean_mm" in c:
                 mine = (f"{c['mean_mm']} +- {c['std_mm']}, {c['resulting_direction_deg']:.2f} deg "
-                        f"(error {c['error_deg']:+.2f}), {c['kicked_trials']}/{c['trials']} kicked")
+                        f"(error {c['error_deg']:+.2f}), {c['kicked_trials']}/{c['trials']} kicked "
+                        f"({', '.join(f'{n} {foot}' for foot, n in c['feet'].items())})")
             else:
                 mine = f"not kicked: {'; '.join(c['refusals'])[:140]}"
             print(f"  {key:>4} deg  {mine}  falls {c['falls']}  {ref}")

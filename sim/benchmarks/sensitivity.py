@@ -49,7 +49,7 @@ def run(args: argparse.Namespace) -> int:
     ys = np.arange(s.y_range[0], s.y_range[1] + 1e-9, s.step_m)
     nominal_xy = bench.nominal_xy
     grid = [(float(x), float(y)) for x in xs for y in ys] + [tuple(nominal_xy)]
-    jobs = [asdict(KickTrial(ball_xy=xy, direction_deg=s.direction_deg, foot=bench.foot,
+    jobs = [asdict(KickTrial(ball_xy=xy, direction_deg=s.direction_deg, foot=s.foot,
                              seed=trial_seed(args.seed, i), params_path=str(params),
                              bench_config=str(args.bench_config)))
             for i, xy in enumerate(grid)]
