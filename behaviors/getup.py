@@ -2,11 +2,14 @@
 
 ``behaviors.request("getup")``: the side the robot lies on is read from the IMU orientation
 estimate (front, back; on its side it first plays ``side_roll`` to roll onto its back or front).
-Each keyframe gives target angles (degrees) for some joints, the others keeping the previous
-keyframe's; the motion goes from the measured angles through the keyframes, each reached along a
-minimum-jerk blend in ``duration_s`` and held ``hold_s``. At the end the robot must be upright
-(IMU tilt below ``success_tilt_deg``), otherwise the get-up starts again (at most
-``retry_limit`` times). Not interruptible until done.
+A motion may end with the robot lying on another side than it began on -- the back get-up rolls
+the robot over onto its front, ``side_roll`` onto its back or front: then the motion for the side
+it now lies on follows at once, as part of the same attempt (at most ``chain_limit`` such
+follow-ups per attempt). Each keyframe gives target angles (degrees) for some joints, the others
+keeping the previous keyframe's; the motion goes from the measured angles through the keyframes,
+each reached along a minimum-jerk blend in ``duration_s`` and held ``hold_s``. At the end the
+robot must be upright (IMU tilt below ``success_tilt_deg``), otherwise the get-up starts again
+(at most ``retry_limit`` times). Not interruptible until done.
 """
 from __future__ import annotations
 
@@ -60,6 +63,7 @@ class GetUp(Behavior):
         self.motion: KeyframeMotion | None = None
         self.side = FRONT
         self.attempts = 0
+        self.chained = 0  # follow-up motions in the current attempt (after a roll)
         self.succeeded = False
         self._done = False
         self._t0 = 0.0
@@ -70,20 +74,28 @@ class GetUp(Behavior):
         self._done = False
         self._begin(world)
 
-    def _begin(self, world: "WorldModel") -> None:
+    def _begin(self, world: "WorldModel", follow_up: bool = False) -> None:
         self.side = lying_side(world.orientation.rotation)
         frames = {FRONT: self.spec.front, BACK: self.spec.back, SIDE: self.spec.side_roll}[self.side]
         self.motion = KeyframeMotion(frames, world.joint_angles)
         self._t0 = world.time_s
-        self.attempts += 1
+        if follow_up:
+            self.chained += 1
+        else:
+            self.attempts += 1
+            self.chained = 0
 
     def step(self, world: "WorldModel") -> np.ndarray:
         t = world.time_s - self._t0
         if t >= self.motion.duration_s and not self._done:
             upright = world.orientation.tilt < math.radians(self.spec.success_tilt_deg)
+            rolled = lying_side(world.orientation.rotation) != self.side
             if self.side != SIDE and upright:
                 self.succeeded, self._done = True, True
-            elif self.side == SIDE or self.attempts <= self.spec.retry_limit:
+            elif rolled and self.chained < self.spec.chain_limit:
+                self._begin(world, follow_up=True)  # now on another side: its motion follows
+                t = 0.0
+            elif self.attempts <= self.spec.retry_limit:
                 self._begin(world)
                 t = 0.0
             else:

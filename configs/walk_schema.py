@@ -193,6 +193,9 @@ class KeyframeSpec(Strict):
 class GetupSpec(Strict):
     success_tilt_deg: float = Field(gt=0)
     retry_limit: int = Field(ge=0)
+    # motions that may follow one another within an attempt when a motion leaves the robot
+    # lying on another side (a roll: the back get-up onto the front, the side roll)
+    chain_limit: int = Field(ge=0)
     front: list[KeyframeSpec]
     back: list[KeyframeSpec]
     side_roll: list[KeyframeSpec]

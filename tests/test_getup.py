@@ -69,6 +69,23 @@ def test_getup_picks_the_motion_for_the_side_it_lies_on_and_retries(stand_spec):
     assert getup.attempts == spec.retry_limit + 1
 
 
+def test_a_motion_that_rolls_the_robot_over_is_followed_by_the_motion_for_the_new_side(stand_spec):
+    spec = load_getup_config().getup
+    getup = GetUp(spec, stand_spec, np.full(len(JOINT_NAMES), 5.0))
+    world = _World(_rot_y(-math.pi / 2))  # chest up
+    getup.start(world)
+    assert getup.side == BACK and getup.attempts == 1
+    world.orientation.rotation = _rot_y(math.pi / 2)  # the back motion left it on its front
+    world.time_s += getup.motion.duration_s + 0.02
+    getup.step(world)
+    assert getup.side == FRONT and getup.attempts == 1 and getup.chained == 1
+    assert not getup.done()
+    # the front get-up fails (still on the front): that is the next attempt, not a follow-up
+    world.time_s += getup.motion.duration_s + 0.02
+    getup.step(world)
+    assert getup.side == FRONT and getup.attempts == 2 and getup.chained == 0
+
+
 def test_safe_fall_takes_the_posture_for_the_direction_and_waits_until_still():
     spec = load_getup_config().fall
     fall = SafeFall(spec, np.full(len(JOINT_NAMES), 5.0))
@@ -89,7 +106,8 @@ def test_safe_fall_takes_the_posture_for_the_direction_and_waits_until_still():
 @pytest.mark.parametrize("direction", [
     "front",
     pytest.param("back", marks=pytest.mark.xfail(
-        reason="the back get-up in configs/getup.yaml does not rise yet (issue 5, closing notes)",
+        reason="the back get-up in configs/getup.yaml rolls onto the front, but the front get-up "
+               "fails from the posture the roll leaves (issue 5, closing notes)",
         strict=True))])
 def test_the_robot_gets_up_after_a_push_in_the_simulator(direction):
     from behaviors.walk.library import load_walk_config
