@@ -106,10 +106,12 @@ planning:
 
 # Kick power: a requested distance picks the Kick phase's duration and the curve lengths by
 # linear interpolation in this table (fitted by `run_agent.py bench kick-power --calibrate`,
-# seed 0, 5 kicks per duration, from position #2 toward 0 deg; refitted after the soft ball
-# contact of configs/sim.yaml).
+# seed 0, 5 kicks per duration, from position #2 toward 0 deg, after the Kick phase was timed
+# to the joints' speed limits). Below about 0.26 s the distance no longer grows (the planner
+# lengthens the Kick phase to those limits): the farthest forward kick is about 1.6 m, and a
+# request for 2 m gets it.
 power:
-  - {distance_m: 0.5, duration_s: 0.686, a: 0.08, b: 0.05}
-  - {distance_m: 1.0, duration_s: 0.415, a: 0.08, b: 0.05}
-  - {distance_m: 1.5, duration_s: 0.297, a: 0.08, b: 0.05}
-  - {distance_m: 2.0, duration_s: 0.247, a: 0.08, b: 0.05}
+  - {distance_m: 0.5, duration_s: 0.658, a: 0.08, b: 0.05}
+  - {distance_m: 1.0, duration_s: 0.406, a: 0.08, b: 0.05}
+  - {distance_m: 1.5, duration_s: 0.281, a: 0.08, b: 0.05}
+  - {distance_m: 2.0, duration_s: 0.26, a: 0.08, b: 0.05}

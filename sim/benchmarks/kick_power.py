@@ -85,10 +85,19 @@ def calibrate(args, bench) -> dict:
     kicked = [(d, m) for d, m in sweep if m > 0.0]
     if len(kicked) < 2:
         raise CommandError("kick-power --calibrate: fewer than two durations kicked; no fit")
-    durations, distances = np.array(kicked).T
+    durations, distances = np.array(sorted(kicked)).T
+    # Below some duration the Kick phase is lengthened to the joints' speed limits (see
+    # KickPlanner._fit_to_joint_speeds): the distance stops growing. Only the durations from
+    # the farthest kick up are fitted; a farther request gets the farthest kick.
+    farthest = int(np.argmax(distances))
+    durations, distances = durations[farthest:], distances[farthest:]
     if np.any(np.diff(distances) > 0.1 * distances[:-1]):
         print("warning: the distance does not fall steadily with the duration; the fit "
               "interpolates the measured points in order of distance")
+    for d in bench.power.distances_m:
+        if d > distances.max():
+            print(f"warning: {d:.2f} m is beyond the farthest kick measured "
+                  f"({distances.max():.2f} m at {durations[0]:.3f} s); it gets that kick")
     order = np.argsort(distances)
     table = [PowerPoint(distance_m=d, a=base.table1.a, b=base.table1.b,
                         duration_s=round(float(np.interp(d, distances[order], durations[order])), 3))
