@@ -284,13 +284,13 @@ def test_the_kick_phase_is_lengthened_to_the_joints_speed_limits(lean, spec):
     than their 4.2 rad/s; the planner lengthens the Kick phase until they are not."""
     planner, posture, plan = _plan_at(lean, spec, (0.15, -0.10), 45.0)
     limits = spec.planning.joint_speed_fraction * planner.body.model.max_velocity
-    assert np.all(planner.kick_joint_speeds(plan, posture.pelvis, posture.joints) <= 1.02 * limits)
+    assert np.all(planner.kick_joint_speeds(plan, posture.joints) <= 1.02 * limits)
     asked = table1_for(spec, 45.0).duration_s
     assert plan.table1.duration_s > 1.2 * asked and any("lengthened" in n for n in plan.notes)
     rushed = plan.table1.model_copy(update={"duration_s": asked})
     plan.table1, lengthened = rushed, plan.table1
     try:
-        assert np.any(planner.kick_joint_speeds(plan, posture.pelvis, posture.joints) > limits)
+        assert np.any(planner.kick_joint_speeds(plan, posture.joints) > limits)
     finally:
         plan.table1 = lengthened
 

@@ -49,6 +49,16 @@ def transform(rotation: np.ndarray, position) -> np.ndarray:
     return m
 
 
+def blend_poses(a: np.ndarray, b: np.ndarray, u: float) -> np.ndarray:
+    """Pose (4x4) at fraction u from a to b: positions interpolated, rotations (a yaw and the
+    small roll/pitch of a pelvis or a sole) blended and re-orthonormalised."""
+    out = np.eye(4)
+    out[:3, 3] = a[:3, 3] + u * (b[:3, 3] - a[:3, 3])
+    q, r = np.linalg.qr(a[:3, :3] + u * (b[:3, :3] - a[:3, :3]))
+    out[:3, :3] = q @ np.diag(np.sign(np.diag(r)))
+    return out
+
+
 def yaw_of(matrix: np.ndarray) -> float:
     return float(np.arctan2(matrix[1, 0], matrix[0, 0]))
 

@@ -18,10 +18,10 @@ import numpy as np
 
 from agent.interface import JOINT_INDEX
 from behaviors.base import Behavior
-from behaviors.kick.body import KickBody, Posture, other, rot_z, transform, yaw_of
+from behaviors.kick.body import KickBody, Posture, blend_poses, other, rot_z, transform, yaw_of
 from behaviors.kick.phases import (SINGLE_SUPPORT, Phase, inverse_time_law, next_phase,
                                    time_law)
-from behaviors.kick.planner import KickPlan, KickPlanner, Refusal, wrap
+from behaviors.kick.planner import KickPlan, KickPlanner, Refusal
 from behaviors.kick.power import table1_for
 from behaviors.motion.bezier import BezierCurve, CompositePath
 from behaviors.motion.stability import StabilityController, StabilityLimits
@@ -213,7 +213,7 @@ class OmniKick(Behavior):
         p, plan = self.spec.planning, self.plan
         u = minimum_jerk(s)
         if self.phase == Phase.LEAN:
-            pelvis = self._blend(self.pelvis_start, self.lean.pelvis, u)
+            pelvis = blend_poses(self.pelvis_start, self.lean.pelvis, u)
             target = self.com_start + u * (self.com_target - self.com_start)
             return self.body.solve(self.support, pelvis, self.home, self.start_joints, target,
                                    p.com_iterations, p.yaw_iterations)
@@ -229,8 +229,8 @@ class OmniKick(Behavior):
         else:  # UnRaise: foot down, then the CoM back between the feet
             foot_down, com_back = self._unraise_progress(s)
             above = plan.sole_on_return_curve(1.0)
-            sole = self._blend(above, self.home, foot_down)
-            pelvis = self._blend(previous, self.pelvis_start, com_back)
+            sole = blend_poses(above, self.home, foot_down)
+            pelvis = blend_poses(previous, self.pelvis_start, com_back)
             target = self._unraise_com + com_back * (self.com_start - self._unraise_com)
             return self.body.solve(self.support, pelvis, sole, self.start_joints, target,
                                    p.com_iterations, p.yaw_iterations)
@@ -248,17 +248,6 @@ class OmniKick(Behavior):
         foot = minimum_jerk(min(1.0, s / share))
         com = minimum_jerk(max(0.0, (s - share) / (1.0 - share)))
         return foot, com
-
-    @staticmethod
-    def _blend(a: np.ndarray, b: np.ndarray, u: float) -> np.ndarray:
-        """Pose between a and b: positions interpolated, yaw interpolated (rotations about z
-        and the small roll/pitch of the pelvis blended and re-orthonormalised)."""
-        out = np.eye(4)
-        out[:3, 3] = a[:3, 3] + u * (b[:3, 3] - a[:3, 3])
-        rotation = a[:3, :3] + u * (b[:3, :3] - a[:3, :3])
-        q, r = np.linalg.qr(rotation)
-        out[:3, :3] = q @ np.diag(np.sign(np.diag(r)))
-        return out
 
     def _stabilised(self, posture: Posture, world: "WorldModel") -> np.ndarray:
         """The paper's Stability module, in single support: open the support-side arm, then
@@ -334,7 +323,7 @@ class OmniKick(Behavior):
         """Leave the Lean phase for UnRaise from where the pelvis is, the foot staying home."""
         self.log.aborted = reason
         u = minimum_jerk((time_s - self._phase_start) / self._duration(Phase.LEAN))
-        self._last_pelvis = self._blend(self.pelvis_start, self.lean.pelvis, u)
+        self._last_pelvis = blend_poses(self.pelvis_start, self.lean.pelvis, u)
         self._unraise_com = self.com_start + u * (self.com_target - self.com_start)
         self.plan.return_curve = CompositePath([BezierCurve([self.home[:3, 3]] * 4)])
         self._enter(Phase.UNRAISE, time_s)

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from behaviors.kick.body import KickBody, other, rot_z, transform
+from behaviors.kick.body import KickBody, blend_poses, other, rot_z, transform
 from behaviors.kick.phases import time_law
 from behaviors.motion.bezier import DEGREES, BezierCurve, CompositePath
 from behaviors.motion.stability import convex_hull, polygon_margin
@@ -77,13 +77,7 @@ class KickPlan:
         ts = self.kick_check_ts
         k = int(np.clip(np.searchsorted(ts, t) - 1, 0, len(ts) - 2))
         u = float(np.clip((t - ts[k]) / (ts[k + 1] - ts[k]), 0.0, 1.0))
-        a, b = self.kick_pelvises[k], self.kick_pelvises[k + 1]
-        yaw_a = float(np.arctan2(a[1, 0], a[0, 0]))
-        turn = wrap(float(np.arctan2(b[1, 0], b[0, 0])) - yaw_a)
-        out = a.copy()
-        out[:3, :3] = rot_z(u * turn) @ a[:3, :3]
-        out[:3, 3] = a[:3, 3] + u * (b[:3, 3] - a[:3, 3])
-        return out
+        return blend_poses(self.kick_pelvises[k], self.kick_pelvises[k + 1], u)
 
     def sole_on_kick_curve(self, t: float) -> np.ndarray:
         """Kicking sole pose (4x4, S) with the striking point at kick_curve(t)."""
@@ -180,7 +174,7 @@ class KickPlanner:
                     if problem is None:
                         if scale != 1.0:
                             plan.notes.append(f"curve shortened to {scale:.0%} to fit the workspace")
-                        self._fit_to_joint_speeds(plan, pelvis, joints)
+                        self._fit_to_joint_speeds(plan, joints)
                         return plan
                     if scale == self.spec.planning.run_scales[0] and shift == shifts[0]:
                         reasons.append(f"footOrientation {math.degrees(fo):.0f} deg: {problem}")
@@ -274,8 +268,7 @@ class KickPlanner:
 
     # --- timing ---------------------------------------------------------------------------
 
-    def kick_joint_speeds(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray
-                          ) -> np.ndarray:
+    def kick_joint_speeds(self, plan: KickPlan, joints: np.ndarray) -> np.ndarray:
         """Peak speed (rad/s) of each joint (JOINT_NAMES order) in the Kick phase as planned:
         the IK along the curve, sampled every `joint_speed_step_s` of the phase through the
         time law. A joint's speed at a sample is the median of its step speeds over
@@ -298,14 +291,14 @@ class KickPlanner:
         medians = [np.median(speeds[k:k + window], axis=0) for k in range(steps - window + 1)]
         return np.max(medians, axis=0)
 
-    def _fit_to_joint_speeds(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray) -> None:
+    def _fit_to_joint_speeds(self, plan: KickPlan, joints: np.ndarray) -> None:
         """Lengthen the Kick phase so that no joint is asked for more than
         `joint_speed_fraction` of its speed limit: a servo that cannot keep up leaves the foot
         behind and below its path (the speeds scale as 1 / duration along the same path)."""
         limits = self.spec.planning.joint_speed_fraction * self.body.model.max_velocity
         planned = plan.table1.duration_s
         for _ in range(2):  # the averaging window moves along the path with the duration
-            ratio = float(np.max(self.kick_joint_speeds(plan, pelvis, joints) / limits))
+            ratio = float(np.max(self.kick_joint_speeds(plan, joints) / limits))
             if ratio <= 1.0:
                 break
             plan.table1 = plan.table1.model_copy(update={"duration_s": plan.table1.duration_s * ratio})

@@ -1,14 +1,15 @@
 """`bench kick`: the paper's Table 3 and Fig. 7 in the simulator, from noisy perception.
 
 Three ball positions (configs/kick_bench.yaml) x five directions x 10 trials, kicked from a
-free stance (no fixed base, no help) with the foot the kick chooses (named per cell). Each trial moves the ball start by up to
-`ball_jitter_m` and has its own seed for the sensor noise. Per cell, as in the paper: the mean
+free stance (no fixed base, no help) with the foot the kick chooses (named per cell). Each
+trial moves the ball start by up to `ball_jitter_m` and has its own seed for the sensor noise. Per cell, as in the paper: the mean
 and standard deviation of the rest positions, and the direction of the mean rest position.
 """
 from __future__ import annotations
 
 import argparse
 import math
+from collections import Counter
 from dataclasses import asdict
 from pathlib import Path
 
@@ -75,8 +76,7 @@ def cell_summary(results: list[dict], min_distance: float) -> dict:
     row = {"direction_deg": direction, "trials": len(results), "kicked_trials": len(kicked),
            "falls": sum(r["fell"] for r in results),
            "refusals": sorted({r["reason"] for r in results if r["reason"]}),
-           "feet": {foot: sum(r["foot"] == foot for r in kicked) for foot in ("left", "right")
-                    if any(r["foot"] == foot for r in kicked)}}
+           "feet": dict(Counter(r["foot"] for r in kicked))}
     if kicked:
         rest = 1000.0 * np.array([np.subtract(r["ball_rest_m"], r["ball_start_m"]) for r in kicked])
         mean = rest.mean(axis=0)
