@@ -47,47 +47,62 @@ getup:
   # the robot propped on them), frog the legs in under the body with HipYawPitch, squat, stand.
   # Tuned in the simulator: first by a (1+1) evolution strategy on frames four on, then (issue 5,
   # second round) all frames' angles and durations by a (1+1) evolution strategy scoring success
-  # and time of the whole get-up on ground truth after bench walk's forward pushes (seeds 0-4, 8).
+  # and time of the whole get-up on ground truth after bench walk's forward pushes (seeds 0-4, 8),
+  # then (issue 5, third round) all frames again by a (1+1) evolution strategy with small steps,
+  # scored on forward pushes with trial seeds 2010-2017, 3008, 3011 (most of them failures before:
+  # falling onto the face in the squat) together with the whole back get-up (seeds 2500-2503),
+  # which chains this motion. With the angles as stored here (rounded to 0.1 degree): 19/20 on
+  # trial seeds 2000-2019, 20/20 on 3000-3019 (mean 4.5 s); bench walk in the back motion's comment.
   # The first frame sets every leg and head joint, so that the start does not depend on how the
   # robot landed (after the back roll the hips can be twisted). Angles within the joint limits of
-  # shared/reference/nao_h25_v50.json.
+  # shared/reference/nao_h25_v50.json. From a flat prone posture (a failed attempt) this motion
+  # does not get up: retries after a fall during the squat fail.
   front:
     # push-up on bent elbows (the safe-fall posture already props the chest); head, hip twist and roll, ankle roll reset
-    - duration_s: 0.400
-      joints_deg: {HeadPitch: -22.3, LAnklePitch: 10.4, LElbowRoll: -78.6, LElbowYaw: -89.4, LHipPitch: -5.3, LKneePitch: -5.0, LShoulderPitch: 52.3, LShoulderRoll: 38.1, RAnklePitch: 8.4, RElbowRoll: 88.0, RElbowYaw: 94.5, RHipPitch: 0.0, RKneePitch: -5.0, RShoulderPitch: 59.6, RShoulderRoll: -38.6, HeadYaw: -7.1, LHipYawPitch: 0.0, RHipYawPitch: 3.7, LHipRoll: 0.0, RHipRoll: -2.5, LAnkleRoll: 0.0, RAnkleRoll: -4.6}
+    - duration_s: 0.392
+      joints_deg: {HeadPitch: -18.6, LAnklePitch: 10.7, LElbowRoll: -78.6, LElbowYaw: -89.1, LHipPitch: -4.0, LKneePitch: -5.2, LShoulderPitch: 50.9, LShoulderRoll: 35.4, RAnklePitch: 8.4, RElbowRoll: 84.1, RElbowYaw: 94.5, RHipPitch: 0.0, RKneePitch: -3.1, RShoulderPitch: 58.0, RShoulderRoll: -38.7, HeadYaw: -5.2, LHipYawPitch: -1.2, RHipYawPitch: 1.8, LHipRoll: 1.2, RHipRoll: 2.8, LAnkleRoll: -0.6, RAnkleRoll: -4.3}
     # arms in under the shoulders
-    - duration_s: 0.343
-      joints_deg: {LShoulderRoll: -0.3, RShoulderRoll: -10.1}
+    - duration_s: 0.351
+      joints_deg: {LShoulderRoll: -2.3, RShoulderRoll: -12.2}
     # elbows extend, chest up
-    - duration_s: 0.600
-      joints_deg: {LElbowRoll: -2.1, LShoulderPitch: 30.0, RElbowRoll: 2.1, RShoulderPitch: 26.9}
+    - duration_s: 0.527
+      joints_deg: {LElbowRoll: -2.1, LShoulderPitch: 28.8, RElbowRoll: 2.1, RShoulderPitch: 25.4}
     # frog: hips rotated out (HipYawPitch), knees and feet pulled in
-    - duration_s: 0.541
-      joints_deg: {LAnklePitch: -50.5, LHipPitch: -71.9, LHipRoll: 45.0, LHipYawPitch: -63.5, LKneePitch: 80.7, RAnklePitch: -42.9, RHipPitch: -58.9, RHipRoll: -45.0, RHipYawPitch: -65.0, RKneePitch: 88.8}
+    - duration_s: 0.578
+      joints_deg: {LAnklePitch: -49.4, LHipPitch: -70.3, LHipRoll: 45.2, LHipYawPitch: -65.6, LKneePitch: 82.5, RAnklePitch: -44.6, RHipPitch: -61.7, RHipRoll: -45.0, RHipYawPitch: -65.6, RKneePitch: 88.8}
     # arms push
-    - duration_s: 0.267
-      joints_deg: {LShoulderPitch: 52.7, RShoulderPitch: 57.0}
+    - duration_s: 0.285
+      joints_deg: {LShoulderPitch: 55.6, RShoulderPitch: 62.6}
     # feet under the body, hips flexed: a wide squat
-    - duration_s: 0.542
-      joints_deg: {LHipPitch: -88.0, LHipRoll: 41.7, LHipYawPitch: -39.9, LShoulderPitch: 56.7, RHipPitch: -86.4, RHipRoll: -43.6, RHipYawPitch: -44.6, RShoulderPitch: 52.0}
+    - duration_s: 0.596
+      joints_deg: {LHipPitch: -88.0, LHipRoll: 41.1, LHipYawPitch: -35.0, LShoulderPitch: 58.9, RHipPitch: -86.9, RHipRoll: -43.6, RHipYawPitch: -44.6, RShoulderPitch: 52.0}
     # legs in, torso up: the squat
-    - duration_s: 0.112
-      joints_deg: {LAnklePitch: 3.6, LHipPitch: -86.7, LHipRoll: 16.5, LHipYawPitch: -6.4, LKneePitch: 61.0, LShoulderPitch: 64.2, RAnklePitch: -8.1, RHipPitch: -87.6, RHipRoll: -14.9, RHipYawPitch: -0.1, RKneePitch: 63.5, RShoulderPitch: 76.7}
+    - duration_s: 0.110
+      joints_deg: {LAnklePitch: 3.6, LHipPitch: -88.0, LHipRoll: 15.4, LHipYawPitch: -6.4, LKneePitch: 58.5, LShoulderPitch: 60.2, RAnklePitch: -8.9, RHipPitch: -84.7, RHipRoll: -14.9, RHipYawPitch: 6.4, RKneePitch: 66.0, RShoulderPitch: 81.6}
     # stand up
     - duration_s: 1.072
-      joints_deg: {HeadPitch: -3.8, LAnklePitch: -32.0, LElbowRoll: -25.9, LElbowYaw: -93.3, LHipPitch: -16.5, LHipRoll: -1.6, LHipYawPitch: 2.4, LKneePitch: 46.9, LShoulderPitch: 98.2, LShoulderRoll: -8.7, RAnklePitch: -24.7, RElbowRoll: 18.7, RElbowYaw: 74.4, RHipPitch: -26.6, RHipRoll: 0.0, RHipYawPitch: -3.9, RKneePitch: 50.0, RShoulderPitch: 95.6, RShoulderRoll: -8.0}
-  # Lying on the back (chest up): roll over onto the front, then the front get-up follows within
-  # the same attempt (behaviors/getup.py: a motion that leaves the robot on another side is
-  # followed by that side's motion). A sit-up does not work with these motors (3 N*m at the hips:
-  # the torso rose to about 35 degrees, never over the feet). The three roll frames were found by
-  # random search then a (1+1) evolution strategy on ground truth after bench walk's backward
-  # pushes (score: reaching the front, and how fast): alone, they roll 20 of 20 pushes (seeds
-  # 500-519) onto the front within about 1 s. The two flatten frames were searched the same way for
-  # a flat prone torso at the end, the last frame by an evolution strategy on the success of the
-  # whole get-up after the roll (seeds 500, 503, 507).
-  # Status: does NOT get up yet -- bench walk: 0 of 20 after backward pushes. The roll works, but
-  # the front get-up fails from the prone posture the roll leaves (arms and legs not where a front
-  # fall leaves them): the last frame has to put the robot in the front fall's landing posture.
+      joints_deg: {HeadPitch: -3.2, LAnklePitch: -32.0, LElbowRoll: -22.2, LElbowYaw: -94.2, LHipPitch: -24.4, LHipRoll: 0.1, LHipYawPitch: 3.3, LKneePitch: 51.6, LShoulderPitch: 99.5, LShoulderRoll: -6.9, RAnklePitch: -22.6, RElbowRoll: 18.7, RElbowYaw: 74.6, RHipPitch: -26.6, RHipRoll: 0.2, RHipYawPitch: -5.2, RKneePitch: 50.0, RShoulderPitch: 95.6, RShoulderRoll: -8.0}
+  # Lying on the back (chest up): roll over onto the front, rise onto the forearms, then the front
+  # get-up follows within the same attempt (behaviors/getup.py: a motion that leaves the robot on
+  # another side is followed by that side's motion). A sit-up does not work with these motors
+  # (3 N*m at the hips: the torso rose to about 35 degrees, never over the feet). The three roll
+  # frames were found by random search then a (1+1) evolution strategy on ground truth after bench
+  # walk's backward pushes (score: reaching the front, and how fast): alone, they roll 20 of 20
+  # pushes (seeds 500-519) onto the front within about 1 s. Before (issue 5, second round) the
+  # frames after the roll laid the robot flat on its chest, and the front get-up, which starts
+  # propped on the forearms where a front fall lands it, failed from there (0 of 20). Now (third
+  # round) the arms go overhead along the ground and then pitch down while the elbows bend, which
+  # lifts the chest onto the forearms (the shoulders' 1.3 N*m suffice with the elbows as pivots).
+  # Found by a (1+1) evolution strategy over the four frames after the roll and the last roll
+  # frame's duration (roll angles kept), started from a hand-made overhead-then-lift pair, scored on
+  # the success and time of the whole get-up on ground truth (trial seeds 2500-2505); then the
+  # front motion was retuned with this one in the loop (see above).
+  # With the angles as stored: 19/20 on trial seeds 2500-2519, 18/20 on 3500-3519 (mean 6.2 s).
+  # bench walk (20 forward + 20 backward pushes): --seed 0: front 18/20 (4.2 s), back 18/20
+  # (6.2 s), overall 36/40 = 0.90, mean 5.2 s: short of the 0.95 goal; --seed 1 (held out): front
+  # 20/20 (4.1 s), back 18/20 (6.2 s), overall 0.95, mean 5.1 s. A back get-up that fails falls in
+  # the squat like a failed front one, or does not rise onto the forearms; the retries (from flat
+  # on the chest) then fail too.
   back:
     # roll, 1/3: right knee to the chest, legs spread and twisted, head turned: wind up
     - duration_s: 0.150
@@ -96,18 +111,21 @@ getup:
     - duration_s: 0.183
       joints_deg: {RHipPitch: -1.3, RKneePitch: 103.6, RAnklePitch: -41.7, LHipPitch: 27.0, LKneePitch: 85.2, LAnklePitch: -44.0, RShoulderPitch: -41.3, RShoulderRoll: -14.7, LShoulderPitch: 82.4, LShoulderRoll: 4.9, RHipYawPitch: -30.7, LHipYawPitch: 35.7, RHipRoll: -32.5, LHipRoll: 24.1, RElbowRoll: 71.3, LElbowRoll: -83.8, HeadYaw: -42.1, LElbowYaw: 0.0, RElbowYaw: 0.0}
     # roll, 3/3: right arm swept back, head turned fully: over the side onto the front
-    - duration_s: 0.309
+    - duration_s: 0.287
       joints_deg: {RHipPitch: -47.6, RKneePitch: -5.0, RAnklePitch: 32.3, LHipPitch: 4.5, LKneePitch: 88.2, LAnklePitch: 9.3, RShoulderPitch: 119.0, RShoulderRoll: 17.9, LShoulderPitch: 65.1, LShoulderRoll: -8.3, RHipYawPitch: 42.0, LHipYawPitch: -44.0, RHipRoll: 9.0, LHipRoll: -18.1, RElbowRoll: 37.6, LElbowRoll: -18.3, HeadYaw: -119.0, LElbowYaw: 0.0, RElbowYaw: 0.0}
-    # flatten, 1/2: the limbs trapped under the body come out
-    - duration_s: 0.413
-      joints_deg: {RHipPitch: 13.4, RKneePitch: 19.6, RAnklePitch: 38.7, LHipPitch: -10.8, LKneePitch: 71.0, LAnklePitch: 11.2, RShoulderPitch: -34.2, RShoulderRoll: -31.3, LShoulderPitch: -73.7, LShoulderRoll: 16.0, RHipYawPitch: 2.4, LHipYawPitch: 28.0, RHipRoll: -4.3, LHipRoll: 6.0, RElbowRoll: 61.1, LElbowRoll: -37.7, HeadYaw: 103.9, LElbowYaw: -26.7, RElbowYaw: -101.6}
-    # flatten, 2/2: arms up and out: the chest settles flat on the ground
-    - duration_s: 0.255
-      joints_deg: {RHipPitch: 2.9, RKneePitch: -0.0, RAnklePitch: -55.2, LHipPitch: -14.8, LKneePitch: 88.8, LAnklePitch: 2.0, RShoulderPitch: -73.5, RShoulderRoll: -59.5, LShoulderPitch: -41.3, LShoulderRoll: 58.7, RHipYawPitch: -29.8, LHipYawPitch: -57.0, RHipRoll: -14.9, LHipRoll: -8.9, RElbowRoll: 7.8, LElbowRoll: -21.4, HeadYaw: 25.1, LElbowYaw: 15.5, RElbowYaw: -48.7}
-    # arms forward under the chest (started from the front safe-fall posture, then tuned): the front get-up follows
-    - duration_s: 0.385
-      hold_s: 0.017
-      joints_deg: {HeadPitch: 17.7, LShoulderPitch: 87.2, RShoulderPitch: 13.3, LShoulderRoll: 10.0, RShoulderRoll: -66.1, LElbowYaw: -106.3, RElbowYaw: 119.0, LElbowRoll: -45.0, RElbowRoll: 88.5, HeadYaw: 11.5, LHipYawPitch: 31.7, RHipYawPitch: -65.6, LHipRoll: 0.0, RHipRoll: -8.9, LHipPitch: -17.1, RHipPitch: 27.7, LKneePitch: 26.7, RKneePitch: 0.0, LAnklePitch: 17.7, RAnklePitch: 28.1, LAnkleRoll: -16.1, RAnkleRoll: 0.0, LWristYaw: -48.3, RWristYaw: -25.8}
+    # limbs out from under the body, head turned
+    - duration_s: 0.224
+      joints_deg: {HeadYaw: 96.7, HeadPitch: -24.9, LShoulderPitch: -95.5, RShoulderPitch: -16.0, LShoulderRoll: -8.6, RShoulderRoll: -42.2, LElbowYaw: -47.9, RElbowYaw: -108.4, LElbowRoll: -22.0, RElbowRoll: 45.0, LHipYawPitch: -19.8, RHipYawPitch: 20.6, LHipRoll: -21.7, RHipRoll: -1.6, LHipPitch: -24.7, RHipPitch: 7.5, LKneePitch: 59.1, RKneePitch: 37.3, LAnklePitch: 37.3, RAnklePitch: 16.3, LAnkleRoll: 0.0, RAnkleRoll: 0.0, LWristYaw: 0.0, RWristYaw: 0.0}
+    # arms out to the sides
+    - duration_s: 0.080
+      joints_deg: {HeadYaw: 35.5, HeadPitch: -28.5, LShoulderPitch: -24.1, RShoulderPitch: -93.7, LShoulderRoll: 35.8, RShoulderRoll: -61.1, LElbowYaw: 10.7, RElbowYaw: -19.9, LElbowRoll: -6.3, RElbowRoll: 2.1, LHipYawPitch: 13.2, RHipYawPitch: -59.9, LHipRoll: 13.6, RHipRoll: 21.7, LHipPitch: -11.5, RHipPitch: -45.0, LKneePitch: 64.7, RKneePitch: 7.7, LAnklePitch: -19.1, RAnklePitch: 14.7}
+    # arms overhead along the ground, elbows nearly straight
+    - duration_s: 0.245
+      joints_deg: {HeadYaw: 0.9, HeadPitch: -15.9, LShoulderPitch: -113.1, RShoulderPitch: -72.7, LShoulderRoll: 18.4, RShoulderRoll: 8.6, LElbowYaw: -43.2, RElbowYaw: 54.0, LElbowRoll: -25.1, RElbowRoll: 28.4, LHipYawPitch: 19.9, RHipYawPitch: 0.7, LHipRoll: -21.7, RHipRoll: -23.6, LHipPitch: -35.8, RHipPitch: 19.5, LKneePitch: 42.2, RKneePitch: 50.3, LAnklePitch: -21.2, RAnklePitch: -30.9}
+    # shoulders pitched down with the elbows bending: the chest rises onto the forearms, as after a front fall; the front get-up follows
+    - duration_s: 0.280
+      hold_s: 0.087
+      joints_deg: {HeadYaw: 21.9, HeadPitch: -38.5, LShoulderPitch: -37.4, RShoulderPitch: -12.1, LShoulderRoll: 52.6, RShoulderRoll: 17.4, LElbowYaw: -60.3, RElbowYaw: 78.6, LElbowRoll: -71.9, RElbowRoll: 64.4, LHipYawPitch: 11.9, RHipYawPitch: -15.3, LHipRoll: 3.9, RHipRoll: -10.2, LHipPitch: 27.7, RHipPitch: -5.1, LKneePitch: 82.6, RKneePitch: 56.4, LAnklePitch: -31.0, RAnklePitch: 4.3}
   # Lying on a side: roll onto the back by swinging the upper arm and leg over.
   side_roll:
     - duration_s: 0.5

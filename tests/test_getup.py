@@ -103,12 +103,7 @@ def test_safe_fall_takes_the_posture_for_the_direction_and_waits_until_still():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("direction", [
-    "front",
-    pytest.param("back", marks=pytest.mark.xfail(
-        reason="the back get-up in configs/getup.yaml rolls onto the front, but the front get-up "
-               "fails from the posture the roll leaves (issue 5, closing notes)",
-        strict=True))])
+@pytest.mark.parametrize("direction", ["front", "back"])
 def test_the_robot_gets_up_after_a_push_in_the_simulator(direction):
     from behaviors.walk.library import load_walk_config
     from sim.benchmarks.walk import getup_trial
