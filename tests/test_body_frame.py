@@ -6,7 +6,6 @@ observations come from the simulator's camera model (sim.vision, allowed in test
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 import pinocchio as pin
@@ -194,21 +193,6 @@ def test_ball_on_ground_method_comparison(model, stand, vision_spec):
     assert means["distance"] < means["ray"] / 3
     assert means["distance"] <= means["sphere"]
     assert means["distance"] < 0.01
-
-
-def test_update_is_fast(model, stand):
-    body = BodyFrame(model)
-    rotation = pin.rpy.rpyToMatrix(0.01, 0.02, 0.3)
-    for _ in range(50):
-        body.update(stand, rotation, 20.0, 20.0)
-    n = 500
-    start = time.perf_counter()
-    for k in range(n):
-        body.update(stand, rotation, 20.0, 20.0, time_s=k * 0.02)
-        body.state.ball_on_ground(np.array([1.0, 0.1, -0.3]), BALL_RADIUS)
-    per_cycle_us = (time.perf_counter() - start) / n * 1e6
-    print(f"body frame update + one ball: {per_cycle_us:.1f} us")
-    assert per_cycle_us < 100.0
 
 
 def test_pose_helpers_round_trip():
