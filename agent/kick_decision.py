@@ -1,24 +1,45 @@
-"""A decision for kick experiments: stand and look at the ball, then kick once."""
+"""A decision for kick experiments: stand and look at the ball, then kick once; where the kick
+cannot be done from here, walk a little first (`behaviors.kick.reposition`) and kick from there."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import math
+
+import numpy as np
+
 from behaviors.base import BehaviorManager
+from behaviors.kick.reposition import Reposition, plan_reposition
+from behaviors.walk.footsteps import wrap_angle
+from configs.kick_schema import RepositionSpec
 from world_model.world_model import WorldModel
 
 
 @dataclass
 class KickOnce:
-    """Stand until the ball has been tracked for `settle_s`, then kick toward `direction_deg`
-    (robot frame) with `distance_m` and `foot`; stand again afterwards."""
+    """Stand until the ball has been tracked for `settle_s` and its estimate is within
+    `max_ball_sigma_m`, then kick toward `direction_deg` (robot frame) with `distance_m` and
+    `foot`; stand again afterwards. With `reposition` (enabled), a kick refused from here is
+    followed by a walk that puts the ball at a ball spot of the kicking foot, a new settle, and
+    the kick again (at most `reposition.attempts` walks)."""
 
     direction_deg: float
     distance_m: float | None
     foot: str
     settle_s: float
     max_ball_sigma_m: float  # kick once the ball estimate is this certain
-    kick_time_s: float | None = None  # when the kick was requested (agent time)
+    reposition: RepositionSpec | None = None
+    kick_time_s: float | None = None  # when the kick was first requested (agent time)
+    walks: list[Reposition] = field(default_factory=list)  # the walks done before kicking
+    first_refusal: str | None = None  # why the kick was refused before the first walk
+    walk_s: float = 0.0  # time spent walking to ball spots (s)
+    finished: bool = False  # the kick is over: done, or refused with no walk left
     _seen_since: float | None = field(default=None, repr=False)
+    _state: str = field(default="settle", repr=False)  # settle | kick | walk
+    _walk_started: float = field(default=0.0, repr=False)
+    _kick_foot: str | None = field(default=None, repr=False)
+    turned_rad: float = 0.0  # the robot's heading change since the first kick request (IMU)
+    _heading0: float | None = field(default=None, repr=False)
 
     @property
     def ball_seen_since(self) -> float | None:
@@ -26,10 +47,19 @@ class KickOnce:
         return self._seen_since
 
     def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None:
-        if self.kick_time_s is not None:
+        self._track_heading(world)
+        if self.finished:
             if behaviors.current_name == "kick" and behaviors.current.done():
                 behaviors.request("stand")
             return
+        if self._state == "kick":
+            self._after_kick(world, behaviors)
+        elif self._state == "walk":
+            self._walking(world, behaviors)
+        else:
+            self._settle(world, behaviors)
+
+    def _settle(self, world: WorldModel, behaviors: BehaviorManager) -> None:
         if not world.ball.known:
             self._seen_since = None
             behaviors.request("stand")
@@ -41,8 +71,89 @@ class KickOnce:
         if settling or not behaviors.current.done():
             behaviors.request("stand")
             return
-        arguments = {"direction_deg": self.direction_deg, "foot": self.foot}
+        arguments = {"direction_deg": self._direction_now(), "foot": self._kick_foot or self.foot}
         if self.distance_m is not None:
             arguments["distance_m"] = self.distance_m
         behaviors.request("kick", **arguments)
-        self.kick_time_s = world.time_s
+        if self.kick_time_s is None:
+            self.kick_time_s = world.time_s
+        self._state = "kick"
+
+    def _after_kick(self, world: WorldModel, behaviors: BehaviorManager) -> None:
+        if behaviors.current_name != "kick":
+            return  # the request is taken at the next cycle
+        kick = behaviors.current
+        if not kick.done():
+            return
+        refused = kick.log.refused
+        walk = None
+        if refused is not None and self.reposition is not None and self.reposition.enabled \
+                and len(self.walks) < self.reposition.attempts and world.ball.known \
+                and world.ball.speed <= self.reposition.max_ball_speed_mps:
+            walk = plan_reposition(self.reposition, world.ball.position, self._direction_now(),
+                                   self._kick_foot or self.foot)
+        if walk is None:
+            self.finished = True
+            behaviors.request("stand")
+            return
+        if self.first_refusal is None:
+            self.first_refusal = refused
+        self.walks.append(walk)
+        self._kick_foot = walk.foot
+        # The walk is steered by the ball estimate (vision), not by odometry, which drifts
+        # by centimetres over a sidestep: the goal is the ball at the spot, wherever the feet
+        # actually went. The pose is the robot's in a frame on the ball with the heading of
+        # the first kick request.
+        # The target: the ball at the spot, the first request's heading.
+        behaviors.request("walk_to_pose", x=float(-walk.ball_spot[0]), y=float(-walk.ball_spot[1]),
+                          theta=0.0, pose_estimate=self._pose_from_ball,
+                          settings=dict(self.reposition.walk_to_pose))
+        self._walk_started = world.time_s
+        self._state = "walk"
+
+    def _track_heading(self, world: WorldModel) -> None:
+        """The heading change since the first kick request: the torso's yaw in the IMU's
+        orientation filter (the gyroscope integrated, a few tenths of a degree of drift over a
+        sidestep). The body frame's heading is not used: it follows the support foot, and
+        jumps by degrees at each change of support while walking."""
+        if self.kick_time_s is None:
+            return
+        rotation = world.orientation.rotation
+        yaw = math.atan2(rotation[1, 0], rotation[0, 0])
+        if self._heading0 is None:
+            self._heading0 = yaw
+        self.turned_rad = wrap_angle(yaw - self._heading0)
+
+    def _direction_now(self) -> float:
+        """The kick direction (deg) in the robot frame now: the first request's, less the
+        heading change since (the walks turn the robot a little)."""
+        return math.degrees(wrap_angle(math.radians(self.direction_deg) - self.turned_rad))
+
+    @staticmethod
+    def _rotation(angle: float) -> np.ndarray:
+        c, s = math.cos(angle), math.sin(angle)
+        return np.array([[c, -s], [s, c]])
+
+    def _pose_from_ball(self, world: WorldModel) -> tuple[float, float, float]:
+        """The robot's pose (x, y m, theta rad) in a frame at the ball, with the heading of the
+        first kick request, from the ball estimate (robot frame) and the heading change."""
+        theta = self.turned_rad
+        position = -self._rotation(theta) @ np.asarray(world.ball.position[:2], float)
+        return float(position[0]), float(position[1]), float(theta)
+
+    def _walking(self, world: WorldModel, behaviors: BehaviorManager) -> None:
+        if behaviors.current_name == "walk_to_pose" and behaviors.current.done():
+            self.walk_s += world.time_s - self._walk_started
+            self._seen_since = None
+            self._state = "settle"
+            behaviors.request("stand")
+
+
+def reposition_summary(decision: KickOnce) -> dict:
+    """JSON-ready account of the walks before the kick."""
+    return {"walks": len(decision.walks),
+            "walk_m": round(sum(w.distance_m for w in decision.walks), 4),
+            "walk_s": round(decision.walk_s, 3),
+            "first_refusal": decision.first_refusal,
+            "walk_foot": decision.walks[-1].foot if decision.walks else None}
+

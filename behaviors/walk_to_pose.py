@@ -98,8 +98,16 @@ class WalkToPose(Behavior):
         self.last_command = np.zeros(3)
 
     def start(self, world: "WorldModel", x: float = 0.0, y: float = 0.0, theta: float = 0.0,
-              relative: bool = False, pose_estimate: PoseEstimate | None = None, **_ignored) -> None:
+              relative: bool = False, pose_estimate: PoseEstimate | None = None,
+              settings: dict | None = None, **_ignored) -> None:
+        """Walk to (x, y m, theta rad). `settings` (WalkToPoseSpec fields) replace the
+        configured ones for this walk: a kick's reposition needs centimetres, positioning
+        does not."""
         self.estimate = pose_estimate or self.default_estimate
+        spec = self.spec
+        if settings:
+            spec = WalkToPoseSpec.model_validate({**self.spec.model_dump(), **settings})
+        self.controller = WalkToPoseController(spec, self.walk.spec.limits)
         self.walk.start(world, **self._walk_arguments())
         target = np.array([x, y, theta], float)
         if relative:

@@ -33,6 +33,8 @@ time_law: smoothstep    # how the curve parameter runs in time during the Kick p
 phases:
   lean_s: 0.7           # shift the CoM over the support foot
   raise_s: 0.35         # lift the kicking foot to the curve start
+  raise_hold_s: 0.06    # ... and hold it there: the servos lag, and without the hold the Kick
+                        # phase started with the foot 12 mm below the curve (bench path, cubic)
   return_s: 0.6        # back above its place, not touching the ground
   unraise_s: 0.9        # foot down, CoM back between the feet
   unraise_foot_share: 0.45  # the foot goes down first; the CoM moves only once it is down
@@ -82,6 +84,11 @@ planning:
   joint_speed_fraction: 0.9
   joint_speed_window_s: 0.03
   joint_speed_step_s: 0.005
+  # Where the IK switches between two postures along the curve, the joints jump: that speed
+  # does not fall with the duration (the Kick phase was once lengthened to 31 s, the foot
+  # crawling past the ball without touching it). Such a curve is rejected and the next
+  # candidate tried.
+  max_kick_lengthening: 3.0
   # Where a flat sole is out of the joint limits the IK tilts it (position first). A tilt in
   # roll or pitch leaves a flat face's horizontal normal, and so the kick direction, unchanged;
   # it only moves the striking point a little.
@@ -115,3 +122,31 @@ power:
   - {distance_m: 1.0, duration_s: 0.406, a: 0.08, b: 0.05}
   - {distance_m: 1.5, duration_s: 0.281, a: 0.08, b: 0.05}
   - {distance_m: 2.0, duration_s: 0.26, a: 0.08, b: 0.05}
+
+# Not in the paper: a kick refused from here for where the ball lies (outside the single-support
+# workspace for the direction asked: `behaviors/kick/reposition.py`) is done after a short walk
+# (walk_to_pose, heading kept) that puts the ball at the spot of the kicking foot for the
+# direction, in the robot frame (m), given for the right foot by inward direction (from its
+# forward axis toward the support foot) and mirrored in y for the left foot; either foot may
+# take it under foot: auto (the shorter walk). The spots are the middles of the feasible areas
+# the planner finds from the standing posture (grid of 2 cm; see the test of these spots).
+reposition:
+  enabled: true
+  ball_spots:
+    - {inward_deg: -90, x: 0.16, y: -0.12}
+    - {inward_deg: -45, x: 0.185, y: -0.135}
+    - {inward_deg: 0, x: 0.16, y: -0.06}
+    - {inward_deg: 45, x: 0.15, y: -0.03}
+    - {inward_deg: 90, x: 0.15, y: 0.03}
+  max_walk_m: 0.3
+  max_ball_speed_mps: 0.05      # a rolling ball is not walked to (the kick follows it or aborts)
+  walk_to_pose:                 # configs/walk.yaml's walk_to_pose, for this walk
+    position_tolerance_m: 0.02
+    angle_tolerance_deg: 5.0
+    position_gain_per_s: 3.0
+    angle_gain_per_s: 1.0
+    slow_down_distance_m: 0.1
+    min_speed_fraction: 0.5
+    hysteresis: 5.0             # once there, the walk stops: the ball estimate sways with the
+                                # pelvis while stepping, and restarts kept the robot stepping
+  attempts: 2

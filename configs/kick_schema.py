@@ -47,6 +47,7 @@ class Table1Override(Strict):
 class Phases(Strict):
     lean_s: float = Field(gt=0)
     raise_s: float = Field(gt=0)
+    raise_hold_s: float = Field(ge=0, description="the foot held at the curve start after Raise")
     return_s: float = Field(gt=0)
     unraise_s: float = Field(gt=0)
     unraise_foot_share: float = Field(gt=0, lt=1, description="of UnRaise spent putting the foot "
@@ -88,6 +89,8 @@ class PlanningSpec(Strict):
     joint_speed_window_s: float = Field(gt=0, description="joint speeds are averaged over this "
                                         "(a servo catches up a one-step jump)")
     joint_speed_step_s: float = Field(gt=0, description="time step of the joint speed check")
+    max_kick_lengthening: float = Field(ge=1, description="a Kick phase that must be longer than "
+                                        "this times the duration asked is refused")
     max_sole_tilt_deg: float = Field(ge=0, description="accepted sole tilt on the kick curve "
                                      "near contact")
     flat_sole_window: float = Field(ge=0, le=1, description="curve parameter either side of "
@@ -120,6 +123,49 @@ class PowerPoint(Strict):
     b: float = Field(ge=0)
 
 
+class BallSpot(Strict):
+    """Where the ball should lie for a kick `inward_deg` from the right foot's forward axis
+    toward the support foot (robot frame, m; mirrored in y for the left foot)."""
+
+    inward_deg: float = Field(ge=-180, le=180)
+    x: float
+    y: float
+
+
+class RepositionSpec(Strict):
+    """Not in the paper: a short walk before a kick that cannot be done from here."""
+
+    enabled: bool
+    ball_spots: list[BallSpot] = Field(min_length=1, description="by increasing inward_deg")
+    max_walk_m: float = Field(gt=0, description="farther walks are refused")
+    max_ball_speed_mps: float = Field(ge=0, description="no walk toward a ball rolling faster")
+    walk_to_pose: dict[str, float] = Field(
+        default_factory=dict, description="walk_to_pose settings (configs/walk.yaml) that this "
+                                          "walk replaces: a kick needs centimetres")
+    attempts: int = Field(ge=1, description="walks before the kick gives up")
+
+    @property
+    def position_tolerance_m(self) -> float | None:
+        return self.walk_to_pose.get("position_tolerance_m")
+
+    @model_validator(mode="after")
+    def _known_walk_settings(self) -> "RepositionSpec":
+        from configs.walk_schema import WalkToPoseSpec
+
+        unknown = sorted(set(self.walk_to_pose) - set(WalkToPoseSpec.model_fields))
+        if unknown:
+            raise ValueError(f"walk_to_pose: unknown settings {unknown} (known: "
+                             f"{sorted(WalkToPoseSpec.model_fields)})")
+        return self
+
+    @model_validator(mode="after")
+    def _spots_sorted(self) -> "RepositionSpec":
+        directions = [s.inward_deg for s in self.ball_spots]
+        if directions != sorted(set(directions)):
+            raise ValueError("ball_spots: inward_deg must increase")
+        return self
+
+
 class KickSpec(Strict):
     table1: Table1
     table1_by_direction: list[Table1Override] = Field(
@@ -130,6 +176,7 @@ class KickSpec(Strict):
     stability: StabilitySpec
     planning: PlanningSpec
     power: list[PowerPoint] = Field(min_length=2, description="requested distance -> parameters")
+    reposition: RepositionSpec
 
     @model_validator(mode="after")
     def _power_sorted(self) -> "KickSpec":

@@ -16,7 +16,7 @@ import numpy as np
 
 from agent.agent import Agent
 
-from agent.kick_decision import KickOnce
+from agent.kick_decision import KickOnce, reposition_summary
 from behaviors.kick.planner import wrap
 from configs import CONFIG_DIR, load, preset_path
 from configs.bench_schema import KickBenchSpec, TrialSpec
@@ -41,6 +41,7 @@ class KickTrial:
     field: str = "sim3d"
     noise: bool = True
     params_path: str | None = None
+    reposition: bool = True  # walk to a ball spot when the kick cannot be done from here
     record: str | None = None
     bench_config: str | None = None  # the `trial` settings' file; configs/kick_bench.yaml if None
 
@@ -81,7 +82,8 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         config.kick = load(KickSpec, trial.params_path)
     t = trial_settings(trial)
     decision = KickOnce(trial.direction_deg, trial.distance_m, trial.foot, t.settle_s,
-                        t.max_ball_sigma_m)
+                        t.max_ball_sigma_m,
+                        config.kick_spec().reposition if trial.reposition else None)
     agent = Agent(config, decision=decision)
     simulation = Simulation(field, sim_spec, load_body(),
                             Referee(field, sim_spec.ball.radius, t.timeout_s + 1.0), seed=trial.seed,
@@ -119,7 +121,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
             kicked_at = decision.kick_time_s
             estimate_error = _estimate_error(agent, robot, world)
         kick = agent.behaviors.behaviors["kick"]
-        finished = kicked_at is not None and (kick.done() or kick.log.refused)
+        finished = decision.finished and kick.done()
         speed = float(np.linalg.norm(world.ball_velocity()[:2]))
         if finished and speed < t.rest_speed_mps:
             rest_since = rest_since if rest_since is not None else world.time_s
@@ -137,6 +139,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     result = _result(trial, kick, rest_robot, moved, contact_time, player.falls > 0, kicked_at,
                      t.min_direction_distance_m)
     result["ball_estimate_error_m"] = estimate_error
+    result["reposition"] = reposition_summary(decision)
     if trace:
         result["trace"] = trace_rows
         result["planned_strike"] = [(t, p.tolist()) for t, p in kick.log.planned_strike]

@@ -168,7 +168,8 @@ class OmniKick(Behavior):
         table1 = plan.table1 if plan is not None else self.table1
         contact = plan.contact_fraction if plan is not None else table1.a / (table1.a + table1.b)
         kick = table1.duration_s * inverse_time_law(self.spec.time_law, contact)
-        remaining = {Phase.LEAN: ph.lean_s + ph.raise_s, Phase.RAISE: ph.raise_s}
+        raise_s = ph.raise_s + ph.raise_hold_s
+        remaining = {Phase.LEAN: ph.lean_s + raise_s, Phase.RAISE: raise_s}
         elapsed = self._time_s - self._phase_start
         return max(0.0, remaining.get(self.phase, 0.0) - elapsed) + kick
 
@@ -182,7 +183,7 @@ class OmniKick(Behavior):
 
     def _duration(self, phase: Phase) -> float:
         ph = self.spec.phases
-        return {Phase.LEAN: ph.lean_s, Phase.RAISE: ph.raise_s,
+        return {Phase.LEAN: ph.lean_s, Phase.RAISE: ph.raise_s + ph.raise_hold_s,
                 Phase.KICK: self.plan.table1.duration_s, Phase.RETURN: ph.return_s,
                 Phase.UNRAISE: ph.unraise_s}.get(phase, 0.0)
 
@@ -218,8 +219,14 @@ class OmniKick(Behavior):
             return self.body.solve(self.support, pelvis, self.home, self.start_joints, target,
                                    p.com_iterations, p.yaw_iterations)
         previous = self._last_pelvis if self._last_pelvis is not None else self.lean.pelvis
-        if self.phase == Phase.RAISE:
-            sole, anchor = plan.sole_on_raise_curve(time_law("smoothstep", s)), None
+        if self.phase == Phase.RAISE:  # along the carry, then held at the curve start
+            ph = self.spec.phases
+            carried = min(1.0, s * (ph.raise_s + ph.raise_hold_s) / ph.raise_s)
+            # anchored on the striking point, as in the Kick phase: where the IK must tilt the
+            # sole at the curve start, the Kick phase would otherwise begin with a jump of the
+            # striking point (the toes 12 mm low for the forward kick)
+            sole = plan.sole_on_raise_curve(time_law("smoothstep", carried))
+            anchor = plan.strike_offset
         elif self.phase == Phase.KICK:
             t = time_law(self.spec.time_law, s)
             previous = plan.kick_warm_start(t)

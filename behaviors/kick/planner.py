@@ -172,9 +172,10 @@ class KickPlanner:
                     plan = self._plan_with(support, kick_sole, ball, direction, shifted, fo, start_yaw)
                     problem = self._check_and_route(plan, pelvis, joints)
                     if problem is None:
+                        problem = self._fit_to_joint_speeds(plan, joints)
+                    if problem is None:
                         if scale != 1.0:
                             plan.notes.append(f"curve shortened to {scale:.0%} to fit the workspace")
-                        self._fit_to_joint_speeds(plan, joints)
                         return plan
                     if scale == self.spec.planning.run_scales[0] and shift == shifts[0]:
                         reasons.append(f"footOrientation {math.degrees(fo):.0f} deg: {problem}")
@@ -291,20 +292,30 @@ class KickPlanner:
         medians = [np.median(speeds[k:k + window], axis=0) for k in range(steps - window + 1)]
         return np.max(medians, axis=0)
 
-    def _fit_to_joint_speeds(self, plan: KickPlan, joints: np.ndarray) -> None:
+    def _fit_to_joint_speeds(self, plan: KickPlan, joints: np.ndarray) -> str | None:
         """Lengthen the Kick phase so that no joint is asked for more than
         `joint_speed_fraction` of its speed limit: a servo that cannot keep up leaves the foot
-        behind and below its path (the speeds scale as 1 / duration along the same path)."""
-        limits = self.spec.planning.joint_speed_fraction * self.body.model.max_velocity
+        behind and below its path (the speeds scale as 1 / duration along the same path).
+        None when that is done; what is wrong when it would need more than
+        `max_kick_lengthening` times the duration asked: then the joints' path jumps
+        somewhere (the IK switches between postures), which no duration makes followable."""
+        p = self.spec.planning
+        limits = p.joint_speed_fraction * self.body.model.max_velocity
         planned = plan.table1.duration_s
         for _ in range(2):  # the averaging window moves along the path with the duration
             ratio = float(np.max(self.kick_joint_speeds(plan, joints) / limits))
             if ratio <= 1.0:
                 break
-            plan.table1 = plan.table1.model_copy(update={"duration_s": plan.table1.duration_s * ratio})
+            needed = plan.table1.duration_s * ratio
+            if needed > p.max_kick_lengthening * planned:
+                return (f"kick curve: the joints would need {needed:.2f} s (a jump of the "
+                        f"posture along the curve), more than {p.max_kick_lengthening:g} times "
+                        f"the {planned:.2f} s asked")
+            plan.table1 = plan.table1.model_copy(update={"duration_s": needed})
         if plan.table1.duration_s > planned:
             plan.notes.append(f"Kick phase lengthened from {planned:.3f} s to "
                               f"{plan.table1.duration_s:.3f} s for the joints' speed limits")
+        return None
 
     # --- checking -------------------------------------------------------------------------
 

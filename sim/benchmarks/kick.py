@@ -76,7 +76,9 @@ def cell_summary(results: list[dict], min_distance: float) -> dict:
     row = {"direction_deg": direction, "trials": len(results), "kicked_trials": len(kicked),
            "falls": sum(r["fell"] for r in results),
            "refusals": sorted({r["reason"] for r in results if r["reason"]}),
-           "feet": dict(Counter(r["foot"] for r in kicked))}
+           "feet": dict(Counter(r["foot"] for r in kicked)),
+           # kicks done only after a walk to a ball spot (behaviors/kick/reposition.py)
+           "walked_trials": sum(r.get("reposition", {}).get("walks", 0) > 0 for r in kicked)}
     if kicked:
         rest = 1000.0 * np.array([np.subtract(r["ball_rest_m"], r["ball_start_m"]) for r in kicked])
         mean = rest.mean(axis=0)
@@ -87,6 +89,8 @@ def cell_summary(results: list[dict], min_distance: float) -> dict:
             "error_deg": round(math.degrees(wrap(math.radians(resulting - direction))), 2),
             "mean_distance_m": round(float(np.linalg.norm(rest, axis=1).mean()) / 1000, 3),
             "mean_contact_time_s": round(float(np.mean([r["contact_time_s"] for r in kicked])), 3),
+            "mean_walk_m": round(float(np.mean([r.get("reposition", {}).get("walk_m", 0.0)
+                                                for r in kicked])), 3),
         })
     return row
 
@@ -102,6 +106,8 @@ def summarise(results: list[dict], spec: KickBenchSpec) -> dict:
     errors = [abs(c["error_deg"]) for c in kicked]
     summary = {
         "cells_kicked": len(kicked), "cells_total": sum(len(r) for r in cells.values()),
+        # of those, the cells whose every trial kicked from where the robot stood
+        "cells_kicked_without_walk": sum(c["walked_trials"] == 0 for c in kicked),
         "mean_abs_error_deg": round(float(np.mean(errors)), 3) if errors else None,
         "max_abs_error_deg": round(float(np.max(errors)), 3) if errors else None,
         "falls": sum(c["falls"] for row in cells.values() for c in row.values()),
@@ -127,7 +133,10 @@ def print_table(cells: dict) -> None:
             if "mean_mm" in c:
                 mine = (f"{c['mean_mm']} +- {c['std_mm']}, {c['resulting_direction_deg']:.2f} deg "
                         f"(error {c['error_deg']:+.2f}), {c['kicked_trials']}/{c['trials']} kicked "
-                        f"({', '.join(f'{n} {foot}' for foot, n in c['feet'].items())})")
+                        f"({', '.join(f'{n} {foot}' for foot, n in c['feet'].items())}"
+                        + (f"; {c['walked_trials']} after a walk of {c['mean_walk_m']:.2f} m, "
+                           f"contact {c['mean_contact_time_s']:.1f} s" if c["walked_trials"] else "")
+                        + ")")
             else:
                 mine = f"not kicked: {'; '.join(c['refusals'])[:140]}"
             print(f"  {key:>4} deg  {mine}  falls {c['falls']}  {ref}")
@@ -171,7 +180,8 @@ def run(args: argparse.Namespace) -> int:
     out = summarise(results, spec)
     print_table(out["cells"])
     s = out["summary"]
-    print(f"cells kicked {s['cells_kicked']}/{s['cells_total']}  mean |error| "
+    print(f"cells kicked {s['cells_kicked']}/{s['cells_total']} ({s['cells_kicked_without_walk']} "
+          f"without a walk)  mean |error| "
           f"{s['mean_abs_error_deg']} deg  max {s['max_abs_error_deg']} deg  falls {s['falls']}  "
           f"mean distance {s['mean_distance_m']} m  max std {s['max_std_mm']} mm  "
           f"(paper: 13/15 cells, 1.04 deg mean, 1.88 deg max)")

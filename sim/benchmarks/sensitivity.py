@@ -34,11 +34,13 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
 
 
 def fixed_kick_params() -> str:
-    """configs/kick.yaml with the foot orientation fixed to the front and no shortening."""
+    """configs/kick.yaml with the foot orientation fixed to the front, no shortening and no
+    walk before the kick: Fig. 8 maps the kick from where the robot stands."""
     spec = load(KickSpec, CONFIG_DIR / "kick.yaml")
     return write_kick_params(spec.model_copy(update={
         "table1": spec.table1.model_copy(update={"foot_orientation_deg": 0.0}),
-        "planning": spec.planning.model_copy(update={"run_scales": [1.0]})}))
+        "planning": spec.planning.model_copy(update={"run_scales": [1.0]}),
+        "reposition": spec.reposition.model_copy(update={"enabled": False})}))
 
 
 def run(args: argparse.Namespace) -> int:

@@ -37,6 +37,9 @@ def add_kick_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--params", type=Path, metavar="FILE",
                         help="kick parameter file (default configs/kick.yaml)")
     parser.add_argument("--no-noise", action="store_true", help="switch sensor noise off")
+    parser.add_argument("--no-walk", action="store_true",
+                        help="kick only from where the robot stands: no walk to a ball spot "
+                             "when the kick cannot be done from here")
 
 
 def trial_from_args(args: argparse.Namespace):
@@ -62,6 +65,7 @@ def trial_from_args(args: argparse.Namespace):
                      foot=args.foot, ball_velocity_xy=tuple(velocity), seed=args.seed,
                      gui=getattr(args, "gui", False), noise=not args.no_noise,
                      params_path=str(args.params) if args.params else None,
+                     reposition=not args.no_walk,
                      record=str(args.record) if getattr(args, "record", None) else None)
 
 
@@ -75,6 +79,10 @@ def run(args: argparse.Namespace) -> int:
     if not result["kicked"]:
         print(f"  not kicked: {result['reason']}")
     else:
+        walk = result["reposition"]
+        if walk["walks"]:
+            print(f"  refused from where it stood ({walk['first_refusal'][:120]}...): walked "
+                  f"{walk['walk_m']:.3f} m in {walk['walk_s']:.1f} s ({walk['walks']} walk(s)) first")
         print(f"  foot {result['foot']} (footOrientation {result['foot_orientation_deg']} deg), "
               f"contact {result['contact_time_s']:.2f} s after the command")
     print(f"  ball rests at ({result['ball_rest_m'][0]:.3f}, {result['ball_rest_m'][1]:.3f}) m: "

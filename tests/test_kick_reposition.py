@@ -1,0 +1,98 @@
+"""The walk before a kick that cannot be done from here: ball spots, the choice of foot and
+walk, the spots' feasibility for the planner, and a kick across the body in the simulator."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from behaviors.kick.body import KickBody, other, rot_z, transform, yaw_of
+from behaviors.kick.planner import KickPlanner, Refusal
+from behaviors.kick.power import table1_for
+from behaviors.kick.reposition import ball_spot, plan_reposition
+from configs import CONFIG_DIR, ConfigError, load
+from configs.kick_schema import KickSpec
+
+BALL_RADIUS = 0.042
+
+
+@pytest.fixture(scope="module")
+def spec() -> KickSpec:
+    return load(KickSpec, CONFIG_DIR / "kick.yaml")
+
+
+def test_ball_spots_are_mirrored_for_the_left_foot_and_interpolated(spec):
+    r = spec.reposition
+    right = ball_spot(r, 90.0, "right")
+    left = ball_spot(r, -90.0, "left")  # the same inward kick, mirrored
+    assert np.allclose(left, [right[0], -right[1]])
+    between = ball_spot(r, 22.5, "right")
+    assert np.allclose(between, 0.5 * (ball_spot(r, 0.0, "right") + ball_spot(r, 45.0, "right")))
+    assert np.allclose(ball_spot(r, 170.0, "right"), ball_spot(r, 90.0, "right"))  # held
+
+
+def test_the_shorter_walk_chooses_the_foot(spec):
+    r = spec.reposition
+    spot_right = ball_spot(r, 90.0, "right")
+    ball = spot_right + [0.0, -0.08]
+    walk = plan_reposition(r, ball, 90.0)
+    assert walk.foot == "right"
+    # walking by (ball - spot), heading kept, puts the ball at the spot
+    assert np.allclose(walk.walk, [0.0, -0.08, 0.0])
+    assert np.allclose(walk.ball_spot, spot_right)
+    # kicked to the right, the same ball is nearer the left foot's spot
+    assert plan_reposition(r, ball, -90.0).foot == "left"
+    assert plan_reposition(r, ball, -90.0, foot="right").foot == "right"
+
+
+def test_no_walk_when_at_a_spot_or_too_far(spec):
+    r = spec.reposition
+    spot = ball_spot(r, 0.0, "right")
+    assert plan_reposition(r, spot, 0.0, foot="right") is None
+    assert plan_reposition(r, spot + [r.max_walk_m + 0.01, 0.0], 0.0) is None
+    with pytest.raises(ValueError, match="finite"):
+        plan_reposition(r, spot, float("nan"))
+
+
+def test_unknown_walk_settings_are_a_config_error(tmp_path):
+    text = (CONFIG_DIR / "kick.yaml").read_text().replace(
+        "    position_gain_per_s: 3.0\n", "    position_gain: 3.0\n")
+    path = tmp_path / "kick.yaml"
+    path.write_text(text)
+    with pytest.raises(ConfigError, match="position_gain"):
+        load(KickSpec, path)
+
+
+@pytest.mark.parametrize("inward_deg", [-90, -45, 0, 45, 90])
+def test_the_planner_kicks_from_each_ball_spot(spec, stand_angles, inward_deg):
+    """Each spot is inside the single-support workspace of the right foot from the standing
+    posture, as the kick sees it (robot frame moved to the support frame)."""
+    body = KickBody()
+    planner = KickPlanner(spec, body, BALL_RADIUS)
+    support = "left"
+    pelvis, home = body.frames_from_joints(support, stand_angles)
+    robot_in_s = transform(rot_z(yaw_of(pelvis)), [pelvis[0, 3], pelvis[1, 3], 0.0])
+    lean_pelvis = pelvis.copy()
+    lean_pelvis[2, 3] = spec.phases.pelvis_height_m
+    lean = body.solve(support, lean_pelvis, home, stand_angles, planner.com_target(support),
+                      spec.planning.com_iterations, spec.planning.yaw_iterations)
+    spot = ball_spot(spec.reposition, inward_deg, "right")
+    ball = (robot_in_s @ np.array([spot[0], spot[1], 0.0, 1.0]))[:2]
+    plan = planner.plan(support, lean.pelvis, home, lean.joints,
+                        np.array([ball[0], ball[1], BALL_RADIUS]),
+                        math.radians(inward_deg) + yaw_of(robot_in_s), table1_for(spec, inward_deg))
+    assert not isinstance(plan, Refusal), plan.reason
+    assert plan.kick == other(support)
+
+
+@pytest.mark.slow
+def test_a_kick_across_the_body_walks_to_its_spot_first():
+    """From position #2 the right foot cannot start on the ball's far side for a kick to the
+    left: the robot sidesteps and kicks from the spot, toward the direction of the request."""
+    from sim.kick_trial import KickTrial, run_kick_trial
+
+    result = run_kick_trial(KickTrial(ball_xy=(0.15, -0.05), direction_deg=90.0, seed=3))
+    assert result["reposition"]["walks"] >= 1 and "reach" in result["reposition"]["first_refusal"]
+    assert result["kicked"] and not result["fell"]
+    assert abs(result["error_deg"]) < 10.0
