@@ -133,11 +133,13 @@ power:
 reposition:
   enabled: true
   ball_spots:
-    - {inward_deg: -90, x: 0.16, y: -0.12}
-    - {inward_deg: -45, x: 0.185, y: -0.135}
     - {inward_deg: 0, x: 0.16, y: -0.06}
     - {inward_deg: 45, x: 0.15, y: -0.03}
     - {inward_deg: 90, x: 0.15, y: 0.03}
+  # Kicks away from the support foot (outer side, inward < 0) have small workspaces: 1 to 2 cm
+  # across at -45 deg (x 0.18 to 0.19, y -0.13 to -0.14); walks to them ended refused 8 times
+  # in 10 (bench kick, #3 at -45). Such kicks are walked to with the other foot's inner side.
+  min_inward_deg: 0
   max_walk_m: 0.3
   max_ball_speed_mps: 0.05      # a rolling ball is not walked to (the kick follows it or aborts)
   walk_to_pose:                 # configs/walk.yaml's walk_to_pose, for this walk

@@ -137,6 +137,8 @@ class RepositionSpec(Strict):
 
     enabled: bool
     ball_spots: list[BallSpot] = Field(min_length=1, description="by increasing inward_deg")
+    min_inward_deg: float = Field(ge=-180, le=180, description="a foot is walked to only for "
+                                  "kicks at least this far toward its support foot")
     max_walk_m: float = Field(gt=0, description="farther walks are refused")
     max_ball_speed_mps: float = Field(ge=0, description="no walk toward a ball rolling faster")
     walk_to_pose: dict[str, float] = Field(

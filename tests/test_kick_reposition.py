@@ -41,9 +41,10 @@ def test_the_shorter_walk_chooses_the_foot(spec):
     # walking by (ball - spot), heading kept, puts the ball at the spot
     assert np.allclose(walk.walk, [0.0, -0.08, 0.0])
     assert np.allclose(walk.ball_spot, spot_right)
-    # kicked to the right, the same ball is nearer the left foot's spot
+    # kicked to the right, the left foot's inner side takes it; the right foot's outer side
+    # is not walked to (its workspace is too small: min_inward_deg)
     assert plan_reposition(r, ball, -90.0).foot == "left"
-    assert plan_reposition(r, ball, -90.0, foot="right").foot == "right"
+    assert plan_reposition(r, ball, -90.0, foot="right") is None
 
 
 def test_no_walk_when_at_a_spot_or_too_far(spec):
@@ -64,10 +65,10 @@ def test_unknown_walk_settings_are_a_config_error(tmp_path):
         load(KickSpec, path)
 
 
-@pytest.mark.parametrize("inward_deg", [-90, -45, 0, 45, 90])
+@pytest.mark.parametrize("inward_deg", [0, 22.5, 45, 67.5, 90])
 def test_the_planner_kicks_from_each_ball_spot(spec, stand_angles, inward_deg):
-    """Each spot is inside the single-support workspace of the right foot from the standing
-    posture, as the kick sees it (robot frame moved to the support frame)."""
+    """Each spot, and the interpolation between them, is inside the single-support workspace
+    of the right foot from the standing posture, as the kick sees it."""
     body = KickBody()
     planner = KickPlanner(spec, body, BALL_RADIUS)
     support = "left"

@@ -58,7 +58,8 @@ def ball_spot(spec: RepositionSpec, direction_deg: float, foot: str) -> np.ndarr
 def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg: float,
                     foot: str = "auto") -> Reposition | None:
     """The shortest walk that puts the ball (robot frame, m) at a kicking foot's spot, keeping
-    the heading; with `foot` 'auto' either foot may kick. None when the walk would be longer
+    the heading; with `foot` 'auto' either foot may kick, but only for kicks at least
+    `min_inward_deg` toward its support foot. None when no foot may, when the walk would be longer
     than `max_walk_m`, or shorter than the walk's position tolerance (the ball is already at
     a spot: walking cannot help)."""
     if not math.isfinite(direction_deg):
@@ -67,9 +68,13 @@ def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg:
     ball = np.asarray(ball_robot, float)[:2]
     options = []
     for kicking in feet:
+        if inward_deg(direction_deg, kicking) < spec.min_inward_deg:
+            continue  # that foot's workspace for the kick is too small to walk to
         spot = ball_spot(spec, direction_deg, kicking)
         # walking by (ball - spot) in the robot frame, heading kept, puts the ball at the spot
         options.append(Reposition(kicking, spot, np.append(ball - spot, 0.0)))
+    if not options:
+        return None
     best = min(options, key=lambda r: r.distance_m)
     shortest = spec.position_tolerance_m or 0.0
     if not shortest <= best.distance_m <= spec.max_walk_m:
