@@ -2,6 +2,10 @@
 
 ``behaviors.request("getup")``: the side the robot lies on is read from the IMU orientation
 estimate (front, back; on its side it first plays ``side_roll`` to roll onto its back or front).
+The front get-up starts propped on the forearms, where a front fall lands the robot; lying on the
+front flat on the chest instead (IMU tilt beyond ``front_flat_tilt_deg``: after a failed attempt)
+it first plays ``front_flat``, which lifts the chest onto the forearms. The back get-up is ``back``
+(the roll onto the chest, which always ends flat) followed by the same ``front_flat``.
 A motion may end with the robot lying on another side than it began on -- the back get-up rolls
 the robot over onto its front, ``side_roll`` onto its back or front: then the motion for the side
 it now lies on follows at once, as part of the same attempt (at most ``chain_limit`` such
@@ -52,6 +56,12 @@ class KeyframeMotion:
         return self.segments[0][2].copy()
 
 
+def flat_on_the_chest(tilt: float, spec: GetupSpec) -> bool:
+    """Lying on the front, flat on the chest rather than propped on the forearms: the IMU tilt
+    (radians) beyond ``front_flat_tilt_deg`` (propped, the torso is tilted less than 90 degrees)."""
+    return tilt > math.radians(spec.front_flat_tilt_deg)
+
+
 class GetUp(Behavior):
     name = "getup"
     owns_head = True  # the keyframes move the head (its mass matters); no ball tracking
@@ -62,6 +72,7 @@ class GetUp(Behavior):
         self.max_velocity = np.asarray(max_velocity, float)
         self.motion: KeyframeMotion | None = None
         self.side = FRONT
+        self.flat = False  # the current front motion began with the front_flat lead-in
         self.attempts = 0
         self.chained = 0  # follow-up motions in the current attempt (after a roll)
         self.succeeded = False
@@ -76,7 +87,12 @@ class GetUp(Behavior):
 
     def _begin(self, world: "WorldModel", follow_up: bool = False) -> None:
         self.side = lying_side(world.orientation.rotation)
-        frames = {FRONT: self.spec.front, BACK: self.spec.back, SIDE: self.spec.side_roll}[self.side]
+        self.flat = self.side == FRONT and flat_on_the_chest(world.orientation.tilt, self.spec)
+        if self.side == FRONT:
+            frames = (self.spec.front_flat if self.flat else []) + self.spec.front
+        else:
+            # the back get-up's roll always ends flat on the chest: the lift onto the forearms follows
+            frames = {BACK: self.spec.back + self.spec.front_flat, SIDE: self.spec.side_roll}[self.side]
         self.motion = KeyframeMotion(frames, world.joint_angles)
         self._t0 = world.time_s
         if follow_up:

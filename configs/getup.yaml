@@ -43,6 +43,11 @@ getup:
   success_tilt_deg: 20.0          # upright at the end when the IMU tilt is below this
   retry_limit: 2                  # further attempts after a failed one
   chain_limit: 2                  # follow-up motions per attempt after a roll (back -> front)
+  # On the front with the IMU tilt beyond this: flat on the chest, so front_flat plays before
+  # front. Measured IMU tilts on trial seeds 2000-2019, 2500-2519: landed from a front fall
+  # 79.8-86.9 degrees (propped on the forearms); flat on the chest after a failed attempt 92.6-101
+  # (the back get-up does not decide by the tilt: see there).
+  front_flat_tilt_deg: 90.0
   # Lying on the front (chest down): push-up on the forearms (the front safe-fall posture lands
   # the robot propped on them), frog the legs in under the body with HipYawPitch, squat, stand.
   # Tuned in the simulator: first by a (1+1) evolution strategy on frames four on, then (issue 5,
@@ -52,11 +57,12 @@ getup:
   # scored on forward pushes with trial seeds 2010-2017, 3008, 3011 (most of them failures before:
   # falling onto the face in the squat) together with the whole back get-up (seeds 2500-2503),
   # which chains this motion. With the angles as stored here (rounded to 0.1 degree): 19/20 on
-  # trial seeds 2000-2019, 20/20 on 3000-3019 (mean 4.5 s); bench walk in the back motion's comment.
+  # trial seeds 2000-2019, 20/20 on 3000-3019 (mean 4.5 s); with front_flat for the retries (fourth
+  # round) 20/20 on both (4.9 s, 4.5 s); bench walk in the back motion's comment.
   # The first frame sets every leg and head joint, so that the start does not depend on how the
   # robot landed (after the back roll the hips can be twisted). Angles within the joint limits of
   # shared/reference/nao_h25_v50.json. From a flat prone posture (a failed attempt) this motion
-  # does not get up: retries after a fall during the squat fail.
+  # alone does not get up: front_flat (below) first lifts the chest onto the forearms.
   front:
     # push-up on bent elbows (the safe-fall posture already props the chest); head, hip twist and roll, ankle roll reset
     - duration_s: 0.392
@@ -82,27 +88,58 @@ getup:
     # stand up
     - duration_s: 1.072
       joints_deg: {HeadPitch: -3.2, LAnklePitch: -32.0, LElbowRoll: -22.2, LElbowYaw: -94.2, LHipPitch: -24.4, LHipRoll: 0.1, LHipYawPitch: 3.3, LKneePitch: 51.6, LShoulderPitch: 99.5, LShoulderRoll: -6.9, RAnklePitch: -22.6, RElbowRoll: 18.7, RElbowYaw: 74.6, RHipPitch: -26.6, RHipRoll: 0.2, RHipYawPitch: -5.2, RKneePitch: 50.0, RShoulderPitch: 95.6, RShoulderRoll: -8.0}
-  # Lying on the back (chest up): roll over onto the front, rise onto the forearms, then the front
-  # get-up follows within the same attempt (behaviors/getup.py: a motion that leaves the robot on
-  # another side is followed by that side's motion). A sit-up does not work with these motors
-  # (3 N*m at the hips: the torso rose to about 35 degrees, never over the feet). The three roll
-  # frames were found by random search then a (1+1) evolution strategy on ground truth after bench
-  # walk's backward pushes (score: reaching the front, and how fast): alone, they roll 20 of 20
-  # pushes (seeds 500-519) onto the front within about 1 s. Before (issue 5, second round) the
-  # frames after the roll laid the robot flat on its chest, and the front get-up, which starts
-  # propped on the forearms where a front fall lands it, failed from there (0 of 20). Now (third
-  # round) the arms go overhead along the ground and then pitch down while the elbows bend, which
-  # lifts the chest onto the forearms (the shoulders' 1.3 N*m suffice with the elbows as pivots).
-  # Found by a (1+1) evolution strategy over the four frames after the roll and the last roll
-  # frame's duration (roll angles kept), started from a hand-made overhead-then-lift pair, scored on
-  # the success and time of the whole get-up on ground truth (trial seeds 2500-2505); then the
-  # front motion was retuned with this one in the loop (see above).
-  # With the angles as stored: 19/20 on trial seeds 2500-2519, 18/20 on 3500-3519 (mean 6.2 s).
-  # bench walk (20 forward + 20 backward pushes): --seed 0: front 18/20 (4.2 s), back 18/20
-  # (6.2 s), overall 36/40 = 0.90, mean 5.2 s: short of the 0.95 goal; --seed 1 (held out): front
-  # 20/20 (4.1 s), back 18/20 (6.2 s), overall 0.95, mean 5.1 s. A back get-up that fails falls in
-  # the squat like a failed front one, or does not rise onto the forearms; the retries (from flat
-  # on the chest) then fail too.
+  # Lying on the front flat on the chest (a failed attempt, which ends in the stand-up frame's
+  # posture face down; or the back get-up's roll): lift the chest onto the forearms, into the
+  # posture the front get-up starts from, then the front frames follow in the same motion
+  # (behaviors/getup.py). Arms out to the sides with the legs nearly straight (so that the arms can
+  # go overhead along the ground from along the body), arms overhead, then the shoulders pitch
+  # down while the elbows bend: the chest rises onto the forearms (the shoulders' 1.3 N*m suffice
+  # with the elbows as pivots). The last two frames are the ones the back get-up ended with in the
+  # third round, found there by a (1+1) evolution strategy (see the back motion's comment; without
+  # their head yaw, the overhead frame now 0.30 s instead of 0.245 s); the first is hand-made. Checked (issue 5, fourth
+  # round) on front pushes whose first attempt was made to fail in the test script (hips flexed to
+  # -60 in the squat frame: it falls flat on the chest): the get-up then succeeds in 40/40 (trial
+  # seeds 2000-2019, 3000-3019, mean 10.1 s from the fall); with the overhead and lift frames
+  # alone 0/6. With the hips flexed in the stand-up frame instead (it falls onto the back, then
+  # the back get-up): 10/10 (2000-2009). Quicker arms-out and overhead frames do not clear the
+  # arms from under the body: 0.15 s / 0.20 s without hold and 0.245 s overhead: 1/20, 2/20 on
+  # 3000-3019; 0.25 s + 0.05 s hold and 0.30 s: 39/40; as stored (0.30 s + 0.05 s, 0.30 s): 40/40.
+  front_flat:
+    # arms out to the sides, elbows nearly straight, legs nearly straight, head and ankle roll reset
+    - duration_s: 0.30
+      hold_s: 0.05
+      joints_deg: {HeadYaw: 0.0, HeadPitch: -20.0, LShoulderPitch: 0.0, RShoulderPitch: 0.0, LShoulderRoll: 75.0, RShoulderRoll: -75.0, LElbowYaw: -45.0, RElbowYaw: 45.0, LElbowRoll: -10.0, RElbowRoll: 10.0, LHipYawPitch: 0.0, RHipYawPitch: 0.0, LHipRoll: 0.0, RHipRoll: 0.0, LHipPitch: 0.0, RHipPitch: 0.0, LKneePitch: 30.0, RKneePitch: 30.0, LAnklePitch: 0.0, RAnklePitch: 0.0, LAnkleRoll: 0.0, RAnkleRoll: 0.0}
+    # arms overhead along the ground, elbows nearly straight
+    - duration_s: 0.30
+      joints_deg: {HeadPitch: -15.9, LShoulderPitch: -113.1, RShoulderPitch: -72.7, LShoulderRoll: 18.4, RShoulderRoll: 8.6, LElbowYaw: -43.2, RElbowYaw: 54.0, LElbowRoll: -25.1, RElbowRoll: 28.4, LHipYawPitch: 19.9, RHipYawPitch: 0.7, LHipRoll: -21.7, RHipRoll: -23.6, LHipPitch: -35.8, RHipPitch: 19.5, LKneePitch: 42.2, RKneePitch: 50.3, LAnklePitch: -21.2, RAnklePitch: -30.9}
+    # shoulders pitched down with the elbows bending: the chest rises onto the forearms, as after a front fall
+    - duration_s: 0.28
+      hold_s: 0.09
+      joints_deg: {HeadPitch: -38.5, LShoulderPitch: -37.4, RShoulderPitch: -12.1, LShoulderRoll: 52.6, RShoulderRoll: 17.4, LElbowYaw: -60.3, RElbowYaw: 78.6, LElbowRoll: -71.9, RElbowRoll: 64.4, LHipYawPitch: 11.9, RHipYawPitch: -15.3, LHipRoll: 3.9, RHipRoll: -10.2, LHipPitch: 27.7, RHipPitch: -5.1, LKneePitch: 82.6, RKneePitch: 56.4, LAnklePitch: -31.0, RAnklePitch: 4.3}
+  # Lying on the back (chest up): roll over onto the front, flat on the chest, then front_flat
+  # (above: arms out, overhead, lift onto the forearms) follows as part of the same motion
+  # (behaviors/getup.py), then the front get-up follows within the same attempt (a motion that
+  # leaves the robot on another side is followed by that side's motion). A sit-up does not work
+  # with these motors (3 N*m at the hips: the torso rose to about 35 degrees, never over the feet).
+  # The three roll frames were found by random search then a (1+1) evolution strategy on ground
+  # truth after bench walk's backward pushes (score: reaching the front, and how fast): alone, they
+  # roll 20 of 20 pushes (seeds 500-519) onto the front within about 1 s. In the third round of
+  # issue 5 the frames after the roll (limbs out, arms out, overhead, lift) were found by a (1+1)
+  # evolution strategy over those four frames and the last roll frame's duration (roll angles kept),
+  # started from a hand-made overhead-then-lift pair, scored on the success and time of the whole
+  # get-up on ground truth (trial seeds 2500-2505); then the front motion was retuned with this one
+  # in the loop (see above). In the fourth round the overhead and lift frames moved to front_flat
+  # (one copy, shared with the retries from flat on the chest), whose arms-out frame replaced this
+  # motion's own (0.08 s); the roll does not hand over by the IMU tilt (right after it the tilt reads
+  # 84-88 degrees, like a front landing) but always goes on with front_flat.
+  # With the frames as stored: 20/20 on trial seeds 2500-2519 (mean 6.6 s), 20/20 on 3500-3519
+  # (mean 6.6 s); before the fourth round 19/20 and 18/20 (6.2 s): the retries now recover, and
+  # the slower arms-out frame (0.35 s with its hold, before 0.08 s) and overhead frame cost about
+  # 0.35 s.
+  # bench walk (20 forward + 20 backward pushes): --seed 0: front 20/20 (4.6 s; two get up in
+  # their second attempt, 9.0 s), back 20/20 (6.6 s), overall 40/40 = 1.00, mean 5.6 s, max 9.0 s;
+  # --seed 1 (held out): front 20/20 (4.1 s), back 20/20 (6.6 s), overall 1.00, mean 5.3 s. Before
+  # the fourth round: 0.90 (5.2 s) and 0.95 (5.1 s). The back alone takes longer than 6 s.
   back:
     # roll, 1/3: right knee to the chest, legs spread and twisted, head turned: wind up
     - duration_s: 0.150
@@ -116,16 +153,6 @@ getup:
     # limbs out from under the body, head turned
     - duration_s: 0.224
       joints_deg: {HeadYaw: 96.7, HeadPitch: -24.9, LShoulderPitch: -95.5, RShoulderPitch: -16.0, LShoulderRoll: -8.6, RShoulderRoll: -42.2, LElbowYaw: -47.9, RElbowYaw: -108.4, LElbowRoll: -22.0, RElbowRoll: 45.0, LHipYawPitch: -19.8, RHipYawPitch: 20.6, LHipRoll: -21.7, RHipRoll: -1.6, LHipPitch: -24.7, RHipPitch: 7.5, LKneePitch: 59.1, RKneePitch: 37.3, LAnklePitch: 37.3, RAnklePitch: 16.3, LAnkleRoll: 0.0, RAnkleRoll: 0.0, LWristYaw: 0.0, RWristYaw: 0.0}
-    # arms out to the sides
-    - duration_s: 0.080
-      joints_deg: {HeadYaw: 35.5, HeadPitch: -28.5, LShoulderPitch: -24.1, RShoulderPitch: -93.7, LShoulderRoll: 35.8, RShoulderRoll: -61.1, LElbowYaw: 10.7, RElbowYaw: -19.9, LElbowRoll: -6.3, RElbowRoll: 2.1, LHipYawPitch: 13.2, RHipYawPitch: -59.9, LHipRoll: 13.6, RHipRoll: 21.7, LHipPitch: -11.5, RHipPitch: -45.0, LKneePitch: 64.7, RKneePitch: 7.7, LAnklePitch: -19.1, RAnklePitch: 14.7}
-    # arms overhead along the ground, elbows nearly straight
-    - duration_s: 0.245
-      joints_deg: {HeadYaw: 0.9, HeadPitch: -15.9, LShoulderPitch: -113.1, RShoulderPitch: -72.7, LShoulderRoll: 18.4, RShoulderRoll: 8.6, LElbowYaw: -43.2, RElbowYaw: 54.0, LElbowRoll: -25.1, RElbowRoll: 28.4, LHipYawPitch: 19.9, RHipYawPitch: 0.7, LHipRoll: -21.7, RHipRoll: -23.6, LHipPitch: -35.8, RHipPitch: 19.5, LKneePitch: 42.2, RKneePitch: 50.3, LAnklePitch: -21.2, RAnklePitch: -30.9}
-    # shoulders pitched down with the elbows bending: the chest rises onto the forearms, as after a front fall; the front get-up follows
-    - duration_s: 0.280
-      hold_s: 0.087
-      joints_deg: {HeadYaw: 21.9, HeadPitch: -38.5, LShoulderPitch: -37.4, RShoulderPitch: -12.1, LShoulderRoll: 52.6, RShoulderRoll: 17.4, LElbowYaw: -60.3, RElbowYaw: 78.6, LElbowRoll: -71.9, RElbowRoll: 64.4, LHipYawPitch: 11.9, RHipYawPitch: -15.3, LHipRoll: 3.9, RHipRoll: -10.2, LHipPitch: 27.7, RHipPitch: -5.1, LKneePitch: 82.6, RKneePitch: 56.4, LAnklePitch: -31.0, RAnklePitch: 4.3}
   # Lying on a side: roll onto the back by swinging the upper arm and leg over.
   side_roll:
     - duration_s: 0.5

@@ -196,14 +196,19 @@ class GetupSpec(Strict):
     # motions that may follow one another within an attempt when a motion leaves the robot
     # lying on another side (a roll: the back get-up onto the front, the side roll)
     chain_limit: int = Field(ge=0)
+    # lying on the front with the IMU tilt beyond this: flat on the chest (not propped on the
+    # forearms), so ``front_flat`` (lift onto the forearms) plays before ``front``
+    front_flat_tilt_deg: float = Field(gt=0, lt=180)
     front: list[KeyframeSpec]
+    front_flat: list[KeyframeSpec]
     back: list[KeyframeSpec]
     side_roll: list[KeyframeSpec]
 
     @model_validator(mode="after")
     def _non_empty(self) -> "GetupSpec":
-        if not self.front or not self.back:
-            raise ValueError("front and back need at least one keyframe")
+        empty = [key for key in ("front", "front_flat", "back", "side_roll") if not getattr(self, key)]
+        if empty:
+            raise ValueError(f"getup.{', getup.'.join(empty)}: need at least one keyframe")
         return self
 
 

@@ -86,6 +86,50 @@ def test_a_motion_that_rolls_the_robot_over_is_followed_by_the_motion_for_the_ne
     assert getup.side == FRONT and getup.attempts == 2 and getup.chained == 0
 
 
+def _duration(frames):
+    return sum(f.duration_s + f.hold_s for f in frames)
+
+
+def test_flat_on_the_chest_the_front_getup_first_lifts_onto_the_forearms(stand_spec):
+    spec = load_getup_config().getup
+    getup = GetUp(spec, stand_spec, np.full(len(JOINT_NAMES), 5.0))
+    threshold = math.radians(spec.front_flat_tilt_deg)
+    # propped on the forearms, as a front fall lands the robot: the front motion alone
+    getup.start(_World(_rot_y(threshold - math.radians(10))))
+    assert getup.side == FRONT and not getup.flat
+    assert getup.motion.duration_s == pytest.approx(_duration(spec.front))
+    # flat on the chest (a failed attempt): the front_flat lead-in, then the front motion
+    world = _World(_rot_y(threshold + math.radians(5)))
+    getup.start(world)
+    assert getup.side == FRONT and getup.flat
+    assert getup.motion.duration_s == pytest.approx(_duration(spec.front_flat) + _duration(spec.front))
+    first = getup.motion.at(spec.front_flat[0].duration_s)
+    for name, value in spec.front_flat[0].joints_deg.items():
+        assert first[JOINT_INDEX[name]] == pytest.approx(math.radians(value))
+    # a failed attempt that ends flat on the chest: the retry starts with the lead-in
+    getup.start(_World(_rot_y(threshold - math.radians(10))))
+    world = _World(_rot_y(threshold + math.radians(5)))
+    world.time_s = getup.motion.duration_s + 0.02
+    getup.step(world)
+    assert getup.attempts == 2 and getup.flat
+    # the back get-up (its roll ends flat on the chest) ends with the same lead-in
+    getup.start(_World(_rot_y(-math.pi / 2)))
+    assert getup.side == BACK and not getup.flat
+    assert getup.motion.duration_s == pytest.approx(_duration(spec.back) + _duration(spec.front_flat))
+
+
+def test_getup_config_errors_name_the_key():
+    from pydantic import ValidationError
+
+    from configs.walk_schema import GetupSpec
+
+    data = load_getup_config().getup.model_dump()
+    with pytest.raises(ValidationError, match="getup.front_flat"):
+        GetupSpec.model_validate({**data, "front_flat": []})
+    with pytest.raises(ValidationError, match="front_flat_tilt_deg"):
+        GetupSpec.model_validate({k: v for k, v in data.items() if k != "front_flat_tilt_deg"})
+
+
 def test_safe_fall_takes_the_posture_for_the_direction_and_waits_until_still():
     spec = load_getup_config().fall
     fall = SafeFall(spec, np.full(len(JOINT_NAMES), 5.0))
