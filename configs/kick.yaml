@@ -113,15 +113,15 @@ planning:
 
 # Kick power: a requested distance picks the Kick phase's duration and the curve lengths by
 # linear interpolation in this table (fitted by `run_agent.py bench kick-power --calibrate`,
-# seed 0, 5 kicks per duration, from position #2 toward 0 deg, after the Kick phase was timed
-# to the joints' speed limits). Below about 0.26 s the distance no longer grows (the planner
-# lengthens the Kick phase to those limits): the farthest forward kick is about 1.6 m, and a
-# request for 2 m gets it.
+# seed 0, 5 kicks per duration, from position #2 toward 0 deg, refitted after the Raise phase
+# was anchored on the striking point). Below about 0.26 s the distance no longer grows (the
+# planner lengthens the Kick phase to the joints' speed limits): the farthest forward kick is
+# about 1.7 m (0.22 s), and a request for 2 m gets it.
 power:
-  - {distance_m: 0.5, duration_s: 0.658, a: 0.08, b: 0.05}
-  - {distance_m: 1.0, duration_s: 0.406, a: 0.08, b: 0.05}
-  - {distance_m: 1.5, duration_s: 0.281, a: 0.08, b: 0.05}
-  - {distance_m: 2.0, duration_s: 0.26, a: 0.08, b: 0.05}
+  - {distance_m: 0.5, duration_s: 0.628, a: 0.08, b: 0.05}
+  - {distance_m: 1.0, duration_s: 0.397, a: 0.08, b: 0.05}
+  - {distance_m: 1.5, duration_s: 0.307, a: 0.08, b: 0.05}
+  - {distance_m: 2.0, duration_s: 0.22, a: 0.08, b: 0.05}
 
 # Not in the paper: a kick refused from here for where the ball lies (outside the single-support
 # workspace for the direction asked: `behaviors/kick/reposition.py`) is done after a short walk
