@@ -16,6 +16,8 @@ class SensitivitySpec(Strict):
     step_m: float = Field(gt=0)
     accurate_error_deg: float = Field(gt=0)
     accurate_distance_fraction: float = Field(gt=0, le=1)
+    nominal_trials: int = Field(ge=1, description="kicks from the nominal position whose mean "
+                                "distance is the nominal")
 
 
 class TrialSpec(Strict):

@@ -28,6 +28,8 @@ sensitivity:
   step_m: 0.02
   accurate_error_deg: 5.0
   accurate_distance_fraction: 0.7   # of the nominal: the distance kicked from the nominal position
+  nominal_trials: 5          # the nominal distance is the mean of this many kicks (with the
+                             # bench's jitter) from there: one kick varies by about 6%
 
 # One kick experiment (sim/kick_trial.py): the robot looks at the ball until its estimate is
 # this certain and has been held this long, then kicks; the trial ends when the ball has been

@@ -50,14 +50,18 @@ def run(args: argparse.Namespace) -> int:
     xs = np.arange(s.x_range[0], s.x_range[1] + 1e-9, s.step_m)
     ys = np.arange(s.y_range[0], s.y_range[1] + 1e-9, s.step_m)
     nominal_xy = bench.nominal_xy
-    grid = [(float(x), float(y)) for x in xs for y in ys] + [tuple(nominal_xy)]
+    rng = np.random.default_rng(args.seed)
+    jitter = bench.ball_jitter_m
+    nominal_xys = [tuple(np.asarray(nominal_xy) + rng.uniform(-jitter, jitter, 2))
+                   for _ in range(s.nominal_trials)]
+    grid = [(float(x), float(y)) for x in xs for y in ys] + nominal_xys
     jobs = [asdict(KickTrial(ball_xy=xy, direction_deg=s.direction_deg, foot=s.foot,
                              seed=trial_seed(args.seed, i), params_path=str(params),
                              bench_config=str(args.bench_config)))
             for i, xy in enumerate(grid)]
     results = run_many(run_trial_job, jobs, args.workers, progress="grid")
-    nominal, results = results[-1], results[:-1]
-    nominal_distance = nominal["distance_m"]
+    nominal, results = results[len(results) - s.nominal_trials:], results[:len(results) - s.nominal_trials]
+    nominal_distance = float(np.mean([r["distance_m"] for r in nominal]))
     distance = np.full((len(xs), len(ys)), np.nan)
     error = np.full((len(xs), len(ys)), np.nan)
     for r, (i, j) in zip(results, [(i, j) for i in range(len(xs)) for j in range(len(ys))]):
@@ -68,7 +72,7 @@ def run(args: argparse.Namespace) -> int:
         np.nan_to_num(distance) >= s.accurate_distance_fraction * nominal_distance)
     fraction = float(accurate.sum() / max(kickable.sum(), 1))
     print(f"Fig. 8: forward kick, fixed parameters; nominal distance {nominal_distance:.2f} m "
-          f"(ball at {nominal_xy})")
+          f"(mean of {s.nominal_trials} kicks from {nominal_xy}, jittered by {jitter} m)")
     print("rows x (m), columns y (m); each cell: distance m / direction error deg ('  --  ' refused)")
     print("        " + "".join(f"{y:>13.2f}" for y in ys))
     for i, x in enumerate(xs):
@@ -79,7 +83,8 @@ def run(args: argparse.Namespace) -> int:
           f"{s.accurate_error_deg:g} deg, distance >= {s.accurate_distance_fraction:.0%} of nominal): "
           f"{int(accurate.sum())}, accurate_area_fraction {fraction:.2f} (paper: about 0.8)")
     summary = {"accurate_area_fraction": round(fraction, 3), "kickable_points": int(kickable.sum()),
-               "grid_points": int(kickable.size), "nominal_distance_m": nominal_distance,
+               "grid_points": int(kickable.size), "nominal_distance_m": round(nominal_distance, 3),
+               "nominal_distances_m": [r["distance_m"] for r in nominal],
                "falls": sum(r["fell"] for r in results)}
     if args.plot:
         plot(xs, ys, distance, error, args.plot)
