@@ -134,7 +134,7 @@ reposition:
   enabled: true
   ball_spots:
     - {inward_deg: 0, x: 0.16, y: -0.06}
-    - {inward_deg: 45, x: 0.15, y: -0.03}
+    - {inward_deg: 45, x: 0.15, y: -0.04}
     - {inward_deg: 90, x: 0.15, y: 0.03}
   # Kicks away from the support foot (outer side, inward < 0) have small workspaces: 1 to 2 cm
   # across at -45 deg (x 0.18 to 0.19, y -0.13 to -0.14); walks to them ended refused 8 times
