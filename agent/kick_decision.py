@@ -2,9 +2,8 @@
 cannot be done from here, walk a little first (`behaviors.kick.reposition`) and kick from there."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import math
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -101,10 +100,8 @@ class KickOnce:
         self.walks.append(walk)
         self._kick_foot = walk.foot
         # The walk is steered by the ball estimate (vision), not by odometry, which drifts
-        # by centimetres over a sidestep: the goal is the ball at the spot, wherever the feet
-        # actually went. The pose is the robot's in a frame on the ball with the heading of
-        # the first kick request.
-        # The target: the ball at the spot, the first request's heading.
+        # by centimetres over a sidestep: the target is the ball at the spot, with the first
+        # request's heading, in a frame on the ball (`_pose_from_ball`).
         behaviors.request("walk_to_pose", x=float(-walk.ball_spot[0]), y=float(-walk.ball_spot[1]),
                           theta=0.0, pose_estimate=self._pose_from_ball,
                           settings=dict(self.reposition.walk_to_pose))

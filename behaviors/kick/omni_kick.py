@@ -220,8 +220,7 @@ class OmniKick(Behavior):
                                    p.com_iterations, p.yaw_iterations)
         previous = self._last_pelvis if self._last_pelvis is not None else self.lean.pelvis
         if self.phase == Phase.RAISE:  # along the carry, then held at the curve start
-            ph = self.spec.phases
-            carried = min(1.0, s * (ph.raise_s + ph.raise_hold_s) / ph.raise_s)
+            carried = min(1.0, s * self._duration(Phase.RAISE) / self.spec.phases.raise_s)
             # anchored on the striking point, as in the Kick phase: where the IK must tilt the
             # sole at the curve start, the Kick phase would otherwise begin with a jump of the
             # striking point (the toes 12 mm low for the forward kick)
