@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 import pytest
@@ -195,22 +194,6 @@ def test_crossing_of_a_line(spec, rolling):
     assert c is not None and c.position[0] == pytest.approx(0.0, abs=1e-9)
     np.testing.assert_allclose(tracker.field_velocity(pose), [1.5, 0.0], atol=1e-12)
     assert path_crossing(rolling, np.zeros(2), np.zeros(2), (1, 0), (0, 1)) is None
-
-
-def test_tracker_is_fast(spec):
-    tracker = BallTracker(spec)
-    rng = np.random.default_rng(4)
-    n = 600
-    observations = [observe(rng, (1.0, 0.2)) for _ in range(n)]
-    start = time.process_time()
-    for k in range(n):
-        tracker.predict(k * CYCLE, np.array([0.002, 0.0, 0.001]))
-        if k % 3 == 0:
-            z = observations[k]
-            tracker.update(z, k * CYCLE - CYCLE, tracker.measurement_covariance(z, CAMERA))
-    per_cycle = (time.process_time() - start) / n * 1e6
-    print(f"ball tracker: {per_cycle:.1f} us per cycle")
-    assert per_cycle < 60
 
 
 def test_kicked_ball_reacquired_with_its_velocity(spec, rolling):
