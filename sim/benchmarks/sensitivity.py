@@ -60,7 +60,8 @@ def run(args: argparse.Namespace) -> int:
                              bench_config=str(args.bench_config)))
             for i, xy in enumerate(grid)]
     results = run_many(run_trial_job, jobs, args.workers, progress="grid")
-    nominal, results = results[len(results) - s.nominal_trials:], results[:len(results) - s.nominal_trials]
+    grid_points = len(xs) * len(ys)
+    results, nominal = results[:grid_points], results[grid_points:]
     nominal_distance = float(np.mean([r["distance_m"] for r in nominal]))
     distance = np.full((len(xs), len(ys)), np.nan)
     error = np.full((len(xs), len(ys)), np.nan)
