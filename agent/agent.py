@@ -15,16 +15,19 @@ from agent.interface import Action, Perception
 from behaviors.base import Behavior, BehaviorManager
 from behaviors.head_control import HeadControl
 from behaviors.kick.body import KickBody
+from behaviors.keyframe_kick import KeyframeKick
 from behaviors.kick.omni_kick import OmniKick
 from behaviors.motion.robot_model import RobotModel
 from behaviors.stand import Stand
 from behaviors.walk.library import locomotion_behaviors
 from configs import CONFIG_DIR, load
+from configs.keyframe_schema import KeyframeKickSpec
 from configs.kick_schema import KickSpec
 from configs.schema import AgentSpec, StandSpec
 from world_model.world_model import WorldModel
 
 KICK_CONFIG = CONFIG_DIR / "kick.yaml"
+KEYFRAME_KICK_CONFIG = CONFIG_DIR / "keyframe_kick.yaml"
 
 
 @dataclass
@@ -48,11 +51,17 @@ class AgentConfig:
     stand: StandSpec
     cycle_s: float
     kick: KickSpec | None = None  # default: configs/kick.yaml
+    keyframe_kick: KeyframeKickSpec | None = None  # default: configs/keyframe_kick.yaml
 
     def kick_spec(self) -> KickSpec:
         if self.kick is None:
             self.kick = load(KickSpec, KICK_CONFIG)
         return self.kick
+
+    def keyframe_kick_spec(self) -> KeyframeKickSpec:
+        if self.keyframe_kick is None:
+            self.keyframe_kick = load(KeyframeKickSpec, KEYFRAME_KICK_CONFIG)
+        return self.keyframe_kick
 
 
 class Decision(Protocol):
@@ -76,13 +85,15 @@ LOCOMOTION = ("walk", "walk_to_pose", "fall", "getup")
 
 def default_behaviors(config: AgentConfig, robot_model: RobotModel, world: WorldModel
                       ) -> dict[str, Behavior]:
-    """The behavior library every agent carries: stand, the omnidirectional kick, and the
-    walk, walk-to-pose, safe fall and get-up of `behaviors.walk.library`."""
+    """The behavior library every agent carries: stand, the omnidirectional kick, the keyframe
+    kick (the baseline), and the walk, walk-to-pose, safe fall and get-up of
+    `behaviors.walk.library`."""
     locomotion = locomotion_behaviors(config, robot_model, world)
     return {
         "stand": Stand(config.stand, robot_model.max_velocity),
         "kick": OmniKick(config.kick_spec(), KickBody(model=robot_model),
                          world.world_spec.ball.radius),
+        "keyframe_kick": KeyframeKick(config.keyframe_kick_spec()),
         **{name: locomotion[name] for name in LOCOMOTION},
     }
 

@@ -5,8 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-import numpy as np
-
+from behaviors.ball_approach import robot_in_kick_frame
 from behaviors.base import BehaviorManager
 from behaviors.kick.reposition import Reposition, plan_reposition
 from behaviors.walk.footsteps import wrap_angle
@@ -15,35 +14,78 @@ from world_model.world_model import WorldModel
 
 
 @dataclass
-class KickOnce:
-    """Stand until the ball has been tracked for `settle_s` and its estimate is within
-    `max_ball_sigma_m`, then kick toward `direction_deg` (robot frame) with `distance_m` and
-    `foot`; stand again afterwards. With `reposition` (enabled), a kick refused from here is
-    followed by a walk that puts the ball at a ball spot of the kicking foot, a new settle, and
-    the kick again (at most `reposition.attempts` walks)."""
+class KickDecision:
+    """What every kick experiment's decision shares: the kick asked for (direction in the
+    robot frame at the first request, deg; distance m; foot), the ball settle before deciding,
+    and the heading change since the decision (IMU), which turns the direction as the robot
+    walks."""
 
     direction_deg: float
     distance_m: float | None
     foot: str
     settle_s: float
-    max_ball_sigma_m: float  # kick once the ball estimate is this certain
-    reposition: RepositionSpec | None = None
-    kick_time_s: float | None = None  # when the kick was first requested (agent time)
-    walks: list[Reposition] = field(default_factory=list)  # the walks done before kicking
-    first_refusal: str | None = None  # why the kick was refused before the first walk
-    walk_s: float = 0.0  # time spent walking to ball spots (s)
-    finished: bool = False  # the kick is over: done, or refused with no walk left
+    max_ball_sigma_m: float  # decide once the ball estimate is this certain
+    kick_time_s: float | None = None  # when the kick was decided (agent time)
+    finished: bool = False  # the kick is over: done, or given up
+    turned_rad: float = 0.0  # the robot's heading change since the decision (IMU)
     _seen_since: float | None = field(default=None, repr=False)
-    _state: str = field(default="settle", repr=False)  # settle | kick | walk
-    _walk_started: float = field(default=0.0, repr=False)
-    _kick_foot: str | None = field(default=None, repr=False)
-    turned_rad: float = 0.0  # the robot's heading change since the first kick request (IMU)
     _heading0: float | None = field(default=None, repr=False)
 
     @property
     def ball_seen_since(self) -> float | None:
         """Agent time (s) since which the ball has been tracked without a break, or None."""
         return self._seen_since
+
+    def _ball_settled(self, world: WorldModel, behaviors: BehaviorManager) -> bool:
+        """Stand until the ball has been tracked for `settle_s` with its estimate within
+        `max_ball_sigma_m` (and the stand is done); True once it has."""
+        if not world.ball.known:
+            self._seen_since = None
+            behaviors.request("stand")
+            return False
+        if self._seen_since is None:
+            self._seen_since = world.time_s
+        settling = (world.time_s - self._seen_since < self.settle_s
+                    or world.ball.position_sigma_m > self.max_ball_sigma_m)
+        if settling or not behaviors.current.done():
+            behaviors.request("stand")
+            return False
+        return True
+
+    def _track_heading(self, world: WorldModel) -> None:
+        """The heading change since the first kick request: the torso's yaw in the IMU's
+        orientation filter (the gyroscope integrated, a few tenths of a degree of drift over a
+        sidestep). The body frame's heading is not used: it follows the support foot, and
+        jumps by degrees at each change of support while walking."""
+        if self.kick_time_s is None:
+            return
+        rotation = world.orientation.rotation
+        yaw = math.atan2(rotation[1, 0], rotation[0, 0])
+        if self._heading0 is None:
+            self._heading0 = yaw
+        self.turned_rad = wrap_angle(yaw - self._heading0)
+
+    def _direction_now(self) -> float:
+        """The kick direction (deg) in the robot frame now: the first request's, less the
+        heading change since (the walks turn the robot a little)."""
+        return math.degrees(wrap_angle(math.radians(self.direction_deg) - self.turned_rad))
+
+
+@dataclass
+class KickOnce(KickDecision):
+    """Stand until the ball has been tracked for `settle_s` and its estimate is within
+    `max_ball_sigma_m`, then kick toward `direction_deg` (robot frame) with `distance_m` and
+    `foot`; stand again afterwards. With `reposition` (enabled), a kick refused from here is
+    followed by a walk that puts the ball at a ball spot of the kicking foot, a new settle, and
+    the kick again (at most `reposition.attempts` walks)."""
+
+    reposition: RepositionSpec | None = None
+    walks: list[Reposition] = field(default_factory=list)  # the walks done before kicking
+    first_refusal: str | None = None  # why the kick was refused before the first walk
+    walk_s: float = 0.0  # time spent walking to ball spots (s)
+    _state: str = field(default="settle", repr=False)  # settle | kick | walk
+    _walk_started: float = field(default=0.0, repr=False)
+    _kick_foot: str | None = field(default=None, repr=False)
 
     def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None:
         self._track_heading(world)
@@ -59,16 +101,7 @@ class KickOnce:
             self._settle(world, behaviors)
 
     def _settle(self, world: WorldModel, behaviors: BehaviorManager) -> None:
-        if not world.ball.known:
-            self._seen_since = None
-            behaviors.request("stand")
-            return
-        if self._seen_since is None:
-            self._seen_since = world.time_s
-        settling = (world.time_s - self._seen_since < self.settle_s
-                    or world.ball.position_sigma_m > self.max_ball_sigma_m)
-        if settling or not behaviors.current.done():
-            behaviors.request("stand")
+        if not self._ball_settled(world, behaviors):
             return
         arguments = {"direction_deg": self._direction_now(), "foot": self._kick_foot or self.foot}
         if self.distance_m is not None:
@@ -102,41 +135,17 @@ class KickOnce:
         # The walk is steered by the ball estimate (vision), not by odometry, which drifts
         # by centimetres over a sidestep: the target is the ball at the spot, with the first
         # request's heading, in a frame on the ball (`_pose_from_ball`).
-        behaviors.request("walk_to_pose", x=float(-walk.ball_spot[0]), y=float(-walk.ball_spot[1]),
-                          theta=0.0, pose_estimate=self._pose_from_ball,
+        x, y, theta = walk.pose_from_ball(self.turned_rad)
+        behaviors.request("walk_to_pose", x=x, y=y, theta=theta, pose_estimate=self._pose_from_ball,
                           settings=dict(self.reposition.walk_to_pose))
         self._walk_started = world.time_s
         self._state = "walk"
 
-    def _track_heading(self, world: WorldModel) -> None:
-        """The heading change since the first kick request: the torso's yaw in the IMU's
-        orientation filter (the gyroscope integrated, a few tenths of a degree of drift over a
-        sidestep). The body frame's heading is not used: it follows the support foot, and
-        jumps by degrees at each change of support while walking."""
-        if self.kick_time_s is None:
-            return
-        rotation = world.orientation.rotation
-        yaw = math.atan2(rotation[1, 0], rotation[0, 0])
-        if self._heading0 is None:
-            self._heading0 = yaw
-        self.turned_rad = wrap_angle(yaw - self._heading0)
-
-    def _direction_now(self) -> float:
-        """The kick direction (deg) in the robot frame now: the first request's, less the
-        heading change since (the walks turn the robot a little)."""
-        return math.degrees(wrap_angle(math.radians(self.direction_deg) - self.turned_rad))
-
-    @staticmethod
-    def _rotation(angle: float) -> np.ndarray:
-        c, s = math.cos(angle), math.sin(angle)
-        return np.array([[c, -s], [s, c]])
-
     def _pose_from_ball(self, world: WorldModel) -> tuple[float, float, float]:
         """The robot's pose (x, y m, theta rad) in a frame at the ball, with the heading of the
         first kick request, from the ball estimate (robot frame) and the heading change."""
-        theta = self.turned_rad
-        position = -self._rotation(theta) @ np.asarray(world.ball.position[:2], float)
-        return float(position[0]), float(position[1]), float(theta)
+        x, y, theta = robot_in_kick_frame(world.ball.position, self.turned_rad)
+        return float(x), float(y), float(theta)
 
     def _walking(self, world: WorldModel, behaviors: BehaviorManager) -> None:
         if behaviors.current_name == "walk_to_pose" and behaviors.current.done():

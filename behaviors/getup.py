@@ -22,38 +22,14 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from agent.interface import JOINT_INDEX
 from behaviors.base import Behavior
 from behaviors.fall import BACK, FRONT, SIDE, lying_side
-from behaviors.stand import minimum_jerk
+from behaviors.motion.keyframes import KeyframeMotion
 from configs.schema import StandSpec
-from configs.walk_schema import GetupSpec, KeyframeSpec
+from configs.walk_schema import GetupSpec
 
 if TYPE_CHECKING:
     from world_model.world_model import WorldModel
-
-
-class KeyframeMotion:
-    """A keyframe sequence from a start posture; :meth:`at` gives the targets at time t."""
-
-    def __init__(self, frames: list[KeyframeSpec], start: np.ndarray) -> None:
-        self.segments: list[tuple[float, float, np.ndarray, np.ndarray]] = []
-        t, current = 0.0, np.asarray(start, float).copy()
-        for frame in frames:
-            target = current.copy()
-            for name, value in frame.joints_deg.items():
-                target[JOINT_INDEX[name]] = math.radians(value)
-            self.segments.append((t, frame.duration_s, current, target))
-            t += frame.duration_s + frame.hold_s
-            current = target
-        self.duration_s = t
-        self.final = current
-
-    def at(self, t: float) -> np.ndarray:
-        for t0, duration, a, b in reversed(self.segments):
-            if t >= t0:
-                return a + minimum_jerk((t - t0) / duration) * (b - a)
-        return self.segments[0][2].copy()
 
 
 def flat_on_the_chest(tilt: float, spec: GetupSpec) -> bool:

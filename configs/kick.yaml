@@ -141,6 +141,10 @@ reposition:
   # in 10 (bench kick, #3 at -45). Such kicks are walked to with the other foot's inner side.
   min_inward_deg: 0
   max_walk_m: 0.3
+  # Kicks more than this far to a side (behind the robot: the heel kick's workspace is empty
+  # for a ball ahead) are refused from where the robot stands; the walk then also turns the
+  # robot toward the target by the excess, and the kick goes at this angle.
+  max_direction_deg: 90
   max_ball_speed_mps: 0.05      # a rolling ball is not walked to (the kick follows it or aborts)
   walk_to_pose:                 # configs/walk.yaml's walk_to_pose, for this walk
     position_tolerance_m: 0.02

@@ -42,6 +42,7 @@ trial:
   rest_speed_mps: 0.01
   rest_hold_s: 0.5
   timeout_s: 14.0
+  keyframe_timeout_s: 40.0   # the keyframe kick first walks around the ball (up to 25 s)
   min_kick_distance_m: 0.3
   min_direction_distance_m: 0.05
 
@@ -54,3 +55,20 @@ power:
 
 # bench path (Fig. 5): the ball of the forward kick whose curves are compared.
 path_ball_m: [0.15, -0.05]
+
+# bench compare-kicks (issue 6): the robot stands with the ball 0.20 m ahead, between its feet;
+# both kickers kick toward each direction in the same trials (same ball jitter and seeds).
+# The omnidirectional kick walks a little where it cannot kick from here (and turns for
+# +-135, see configs/kick.yaml reposition.max_direction_deg); the keyframe kick walks around
+# the ball to its alignment (configs/keyframe_kick.yaml). Times run from the decision (the
+# ball estimate settled) to the first contact and to the ball's rest.
+compare:
+  ball_m: [0.20, 0.0]
+  directions_deg: [0, 45, -45, 90, -90, 135, -135]
+  trials: 10
+  ball_jitter_m: 0.01
+  success_within_deg: 10.0
+  claim_from_deg: 45          # the issue's expectation: for |direction| >= 45 deg ...
+  claim_speedup: 3.0          # ... the omnidirectional kick reaches the ball 3 times sooner
+  straight_trials: 10         # each kicker from its ideal place, straight ahead: the keyframe
+                              # kick must go straight and as far as the omni kick's default

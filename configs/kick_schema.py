@@ -140,6 +140,8 @@ class RepositionSpec(Strict):
     min_inward_deg: float = Field(ge=-180, le=180, description="a foot is walked to only for "
                                   "kicks at least this far toward its support foot")
     max_walk_m: float = Field(gt=0, description="farther walks are refused")
+    max_direction_deg: float = Field(gt=0, le=180, description="kicks farther to a side turn "
+                                     "the robot by the excess first")
     max_ball_speed_mps: float = Field(ge=0, description="no walk toward a ball rolling faster")
     walk_to_pose: dict[str, float] = Field(
         default_factory=dict, description="walk_to_pose settings (configs/walk.yaml) that this "

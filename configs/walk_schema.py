@@ -5,8 +5,9 @@ of every parameter.
 """
 from __future__ import annotations
 
-from pydantic import Field, field_validator, model_validator
+from pydantic import Field, model_validator
 
+from configs.keyframe_schema import KeyframeSpec
 from configs.schema import Strict
 
 
@@ -172,22 +173,6 @@ class FallSpec(Strict):
     posture_blend_s: float = Field(gt=0)
     front_posture_deg: dict[str, float]
     back_posture_deg: dict[str, float]
-
-
-class KeyframeSpec(Strict):
-    duration_s: float = Field(gt=0)
-    hold_s: float = Field(ge=0, default=0.0)
-    joints_deg: dict[str, float]
-
-    @field_validator("joints_deg")
-    @classmethod
-    def _known(cls, joints: dict[str, float]) -> dict[str, float]:
-        from agent.interface import JOINT_NAMES
-
-        unknown = sorted(set(joints) - set(JOINT_NAMES))
-        if unknown:
-            raise ValueError(f"unknown joint names {unknown}")
-        return joints
 
 
 class GetupSpec(Strict):

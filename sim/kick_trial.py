@@ -16,10 +16,13 @@ import numpy as np
 
 from agent.agent import Agent
 
+from agent.keyframe_kick_decision import KeyframeKickOnce, preparation_summary
 from agent.kick_decision import KickOnce, reposition_summary
 from behaviors.kick.planner import wrap
 from configs import CONFIG_DIR, load, preset_path
 from configs.bench_schema import KickBenchSpec, TrialSpec
+from configs.keyframe_schema import KeyframeKickSpec
+from configs.kick_schema import KickSpec
 from configs.schema import FieldSpec, SimSpec
 from sim.match import SIM_CONFIG, load_agent_config
 from sim.nao_urdf import load_body
@@ -44,6 +47,7 @@ class KickTrial:
     reposition: bool = True  # walk to a ball spot when the kick cannot be done from here
     record: str | None = None
     bench_config: str | None = None  # the `trial` settings' file; configs/kick_bench.yaml if None
+    kicker: str = "omni"  # omni: the omnidirectional kick; keyframe: the baseline
 
 
 def write_kick_params(spec) -> str:
@@ -76,17 +80,17 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
             update={"enabled": False})})
     field = load(FieldSpec, preset_path("field", trial.field))
     config = load_agent_config(sim_spec)
-    if trial.params_path is not None:
-        from configs.kick_schema import KickSpec
-
-        config.kick = load(KickSpec, trial.params_path)
+    if trial.params_path is not None:  # the kicker's own parameter file
+        if trial.kicker == "keyframe":
+            config.keyframe_kick = load(KeyframeKickSpec, trial.params_path)
+        else:
+            config.kick = load(KickSpec, trial.params_path)
     t = trial_settings(trial)
-    decision = KickOnce(trial.direction_deg, trial.distance_m, trial.foot, t.settle_s,
-                        t.max_ball_sigma_m,
-                        config.kick_spec().reposition if trial.reposition else None)
+    timeout_s = t.timeout_for(trial.kicker)
+    decision = _decision(trial, config, t)
     agent = Agent(config, decision=decision)
     simulation = Simulation(field, sim_spec, load_body(),
-                            Referee(field, sim_spec.ball.radius, t.timeout_s + 1.0), seed=trial.seed,
+                            Referee(field, sim_spec.ball.radius, timeout_s + 1.0), seed=trial.seed,
                             gui=trial.gui)
     stand = config.stand.posture_rad
     player = simulation.add_player("blue", 1, "left", (0.0, 0.0, 0.0), stand, agent)
@@ -108,7 +112,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     rest_since, kicked_at, estimate_error = None, None, None
     trace_rows = []
     rolling_started = not any(trial.ball_velocity_xy)
-    while world.time_s < t.timeout_s:
+    while world.time_s < timeout_s:
         if not rolling_started and decision.ball_seen_since is not None:
             world.place_ball(world.ball_position()[:2], velocity_world)  # roll once it is seen
             rolling_started = True
@@ -120,8 +124,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         if decision.kick_time_s is not None and kicked_at is None:
             kicked_at = decision.kick_time_s
             estimate_error = _estimate_error(agent, robot, world)
-        kick = agent.behaviors.behaviors["kick"]
-        finished = decision.finished and kick.done()
+        finished = decision.finished and agent.behaviors.current.done()
         speed = float(np.linalg.norm(world.ball_velocity()[:2]))
         if finished and speed < t.rest_speed_mps:
             rest_since = rest_since if rest_since is not None else world.time_s
@@ -136,12 +139,15 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     moved = rest_robot - np.asarray(trial.ball_xy, float)
     contact_time = (None if contact.first_time_s is None or kicked_at is None
                     else contact.first_time_s - kicked_at)
-    result = _result(trial, kick, rest_robot, moved, contact_time, player.falls > 0, kicked_at,
-                     t.min_direction_distance_m)
+    outcome = _omni_outcome(kick, decision) if trial.kicker == "omni" else _keyframe_outcome(decision)
+    result = _result(trial, outcome, rest_robot, moved, contact_time, player.falls > 0,
+                     kicked_at, t.min_direction_distance_m)
+    result["rest_time_s"] = (None if rest_since is None or kicked_at is None
+                             else round(rest_since - kicked_at, 3))
     result["ball_estimate_error_m"] = estimate_error
-    result["reposition"] = reposition_summary(decision)
     if trace:
         result["trace"] = trace_rows
+    if trace and trial.kicker == "omni":
         result["planned_strike"] = [(t, p.tolist()) for t, p in kick.log.planned_strike]
         result["strike_offset_m"] = None if kick.log.plan is None else kick.log.plan.strike_offset.tolist()
         result["support"] = None if kick.log.plan is None else kick.log.plan.support
@@ -181,24 +187,52 @@ def _trace_row(world, robot) -> dict:
             "joints": robot.joint_state()[0].tolist(), "targets": robot.joint_targets.tolist()}
 
 
-def _result(trial, kick, rest, moved, contact_time, fell, kicked_at, min_distance) -> dict:
+def _decision(trial: KickTrial, config, settings: TrialSpec):
+    """The kick experiment's decision for the trial's kicker."""
+    common = (trial.direction_deg, trial.distance_m, trial.foot, settings.settle_s,
+              settings.max_ball_sigma_m)
+    if trial.kicker == "omni":
+        return KickOnce(*common, reposition=config.kick_spec().reposition if trial.reposition
+                        else None)
+    if trial.kicker == "keyframe":
+        return KeyframeKickOnce(*common, spec=config.keyframe_kick_spec())
+    raise ValueError(f"kicker must be 'omni' or 'keyframe', got {trial.kicker!r}")
+
+
+def _omni_outcome(kick, decision: KickOnce) -> dict:
+    """The omnidirectional kick's own account: foot, why not kicked, plan and stability."""
+    plan = kick.log.plan
+    return {"foot": None if plan is None else plan.kick, "refused": kick.log.refused,
+            "reason": kick.log.refused or kick.log.aborted,
+            "foot_orientation_deg": None if plan is None else round(math.degrees(plan.foot_orientation)),
+            "replans": kick.log.replans,
+            "min_stability_margin_m": (round(min(m for _, m in kick.log.margins), 4)
+                                       if kick.log.margins else None),
+            "reposition": reposition_summary(decision)}
+
+
+def _keyframe_outcome(decision: KeyframeKickOnce) -> dict:
+    """The keyframe kick's account: foot, why not kicked, the preparation's walks."""
+    return {"foot": decision.kick_foot, "refused": decision.given_up, "reason": decision.given_up,
+            "preparation": preparation_summary(decision)}
+
+
+def _result(trial, outcome, rest, moved, contact_time, fell, kicked_at, min_distance) -> dict:
     distance = float(np.linalg.norm(moved))
-    kicked = kick.log.refused is None and kicked_at is not None and contact_time is not None
+    kicked = outcome["refused"] is None and kicked_at is not None and contact_time is not None
     direction = math.degrees(math.atan2(moved[1], moved[0])) if distance > min_distance else None
     error = None if direction is None else math.degrees(wrap(math.radians(direction - trial.direction_deg)))
-    plan = kick.log.plan
-    return {
+    result = {
+        "kicker": trial.kicker,
         "ball_start_m": list(trial.ball_xy), "direction_deg": trial.direction_deg,
-        "distance_request_m": trial.distance_m,
-        "foot": None if plan is None else plan.kick, "kicked": bool(kicked),
-        "reason": kick.log.refused or kick.log.aborted,
+        "distance_request_m": trial.distance_m, "foot": outcome["foot"], "kicked": bool(kicked),
+        "reason": outcome["reason"],
         "ball_rest_m": [round(float(v), 4) for v in rest],
         "resulting_direction_deg": None if direction is None else round(direction, 3),
         "error_deg": None if error is None else round(error, 3),
         "distance_m": round(distance, 4), "fell": bool(fell),
         "contact_time_s": None if contact_time is None else round(contact_time, 3),
-        "foot_orientation_deg": None if plan is None else round(math.degrees(plan.foot_orientation)),
-        "replans": kick.log.replans, "seed": trial.seed,
-        "min_stability_margin_m": (round(min(m for _, m in kick.log.margins), 4)
-                                   if kick.log.margins else None),
+        "seed": trial.seed,
     }
+    result.update({k: v for k, v in outcome.items() if k not in result and k != "refused"})
+    return result

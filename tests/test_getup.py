@@ -9,7 +9,8 @@ import pytest
 
 from agent.interface import JOINT_INDEX, JOINT_NAMES
 from behaviors.fall import BACK, FRONT, SafeFall, falling_direction
-from behaviors.getup import GetUp, KeyframeMotion
+from behaviors.getup import GetUp
+from behaviors.motion.keyframes import KeyframeMotion
 from behaviors.walk.library import load_getup_config
 from configs.walk_schema import KeyframeSpec
 

@@ -29,15 +29,29 @@ FEET = ("right", "left")
 @dataclass(frozen=True)
 class Reposition:
     """A walk before a kick: the foot that will kick, where the ball should then lie (robot
-    frame, m) and the walk's target pose relative to the robot now (dx, dy m, dtheta rad)."""
+    frame after the walk, m), the walk's target pose relative to the robot now (dx, dy m,
+    dtheta rad), and the turn it makes (rad, for kicks beyond ``max_direction_deg``)."""
 
     foot: str
     ball_spot: np.ndarray
     walk: np.ndarray
+    turn_rad: float = 0.0
 
     @property
     def distance_m(self) -> float:
         return float(np.hypot(self.walk[0], self.walk[1]))
+
+    def pose_from_ball(self, heading_rad: float = 0.0) -> tuple[float, float, float]:
+        """The walk's target: the robot's pose (x, y m, theta rad) in a frame at the ball
+        whose x axis is the heading of the first kick request, such that the ball then lies at
+        the spot. Without a turn the target keeps that heading; with one, it turns by
+        `turn_rad` from the robot's heading now (`heading_rad`, in the same frame)."""
+        if self.turn_rad == 0.0:
+            return float(-self.ball_spot[0]), float(-self.ball_spot[1]), 0.0
+        theta = heading_rad + self.turn_rad
+        c, s = math.cos(theta), math.sin(theta)
+        x, y = self.ball_spot
+        return float(-(c * x - s * y)), float(-(s * x + c * y)), float(theta)
 
 
 def inward_deg(direction_deg: float, foot: str) -> float:
@@ -59,24 +73,36 @@ def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg:
                     foot: str = "auto") -> Reposition | None:
     """The shortest walk that puts the ball (robot frame, m) at a kicking foot's spot, keeping
     the heading; with `foot` 'auto' either foot may kick, but only for kicks at least
-    `min_inward_deg` toward its support foot. None when no foot may, when the walk would be longer
-    than `max_walk_m`, or shorter than the walk's position tolerance (the ball is already at
-    a spot: walking cannot help)."""
+    `min_inward_deg` toward its support foot. A kick more than `max_direction_deg` to a side
+    (behind the robot) also turns the robot toward it, by as much as brings the direction to
+    `max_direction_deg`. None when no foot may, when the walk would be longer than
+    `max_walk_m`, or shorter than the walk's position tolerance (the ball is already at a spot:
+    walking cannot help)."""
     if not math.isfinite(direction_deg):
         raise ValueError(f"direction_deg must be a finite number, got {direction_deg!r}")
+    turn_deg = math.copysign(max(0.0, abs(direction_deg) - spec.max_direction_deg), direction_deg)
+    kick_deg = direction_deg - turn_deg
     feet = FEET if foot == "auto" else (foot,)
     ball = np.asarray(ball_robot, float)[:2]
     options = []
     for kicking in feet:
-        if inward_deg(direction_deg, kicking) < spec.min_inward_deg:
+        if inward_deg(kick_deg, kicking) < spec.min_inward_deg:
             continue  # that foot's workspace for the kick is too small to walk to
-        spot = ball_spot(spec, direction_deg, kicking)
-        # walking by (ball - spot) in the robot frame, heading kept, puts the ball at the spot
-        options.append(Reposition(kicking, spot, np.append(ball - spot, 0.0)))
+        spot = ball_spot(spec, kick_deg, kicking)
+        if turn_deg == 0.0:
+            # walking by (ball - spot) in the robot frame, heading kept, puts the ball at the spot
+            options.append(Reposition(kicking, spot, np.append(ball - spot, 0.0)))
+            continue
+        turn = Reposition(kicking, spot, np.zeros(3), math.radians(turn_deg))
+        x, y, theta = turn.pose_from_ball()
+        target = np.array([ball[0] + x, ball[1] + y, theta])  # the ball frame is parallel
+        options.append(Reposition(kicking, spot, target, turn.turn_rad))
     if not options:
         return None
     best = min(options, key=lambda r: r.distance_m)
     shortest = spec.position_tolerance_m or 0.0
-    if not shortest <= best.distance_m <= spec.max_walk_m:
+    if best.turn_rad == 0.0 and not shortest <= best.distance_m <= spec.max_walk_m:
+        return None
+    if best.distance_m > spec.max_walk_m:
         return None
     return best

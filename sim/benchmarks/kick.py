@@ -46,6 +46,12 @@ def trial_seed(seed: int, *indices: int) -> int:
     return int(np.random.SeedSequence([seed, *indices]).generate_state(1)[0])
 
 
+def jittered(xy, jitter_m: float, seed: int) -> tuple[float, float]:
+    """A trial's ball start: `xy` (m) moved by up to `jitter_m` in x and y, drawn from `seed`."""
+    jitter = np.random.default_rng(seed).uniform(-1, 1, 2) * jitter_m
+    return tuple(np.add(xy, jitter))
+
+
 def jobs_for(spec: KickBenchSpec, seed: int, trials: int, params: Path | None,
              bench_config: Path | None = None) -> list[dict]:
     jobs = []
@@ -53,8 +59,7 @@ def jobs_for(spec: KickBenchSpec, seed: int, trials: int, params: Path | None,
         for d, direction in enumerate(spec.directions_deg):
             for k in range(trials):
                 s = trial_seed(seed, p, d, k)
-                jitter = np.random.default_rng(s).uniform(-1, 1, 2) * spec.ball_jitter_m
-                trial = KickTrial(ball_xy=tuple(np.add(xy, jitter)), direction_deg=direction,
+                trial = KickTrial(ball_xy=jittered(xy, spec.ball_jitter_m, s), direction_deg=direction,
                                   foot=spec.foot, seed=s,
                                   params_path=None if params is None else str(params),
                                   bench_config=None if bench_config is None else str(bench_config))

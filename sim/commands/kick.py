@@ -35,7 +35,8 @@ def add_kick_options(parser: argparse.ArgumentParser) -> None:
                         help="the ball rolls at this velocity (m/s, robot frame) once seen")
     parser.add_argument("--kicker", choices=KICKERS, default="omni")
     parser.add_argument("--params", type=Path, metavar="FILE",
-                        help="kick parameter file (default configs/kick.yaml)")
+                        help="the kicker's parameter file (default configs/kick.yaml, or "
+                             "configs/keyframe_kick.yaml with --kicker keyframe)")
     parser.add_argument("--no-noise", action="store_true", help="switch sensor noise off")
     parser.add_argument("--no-walk", action="store_true",
                         help="kick only from where the robot stands: no walk to a ball spot "
@@ -53,19 +54,21 @@ def trial_from_args(args: argparse.Namespace):
         if distance <= 0:
             raise CommandError(f"--distance: expected a positive number of metres, got {distance}")
     velocity = parse_floats(args.ball_velocity, "--ball-velocity", (2,))
-    if args.params is not None:
+    if args.params is not None:  # a bad file is reported before the simulation starts
         from configs import load
+        from configs.keyframe_schema import KeyframeKickSpec
         from configs.kick_schema import KickSpec
 
-        load(KickSpec, args.params)  # a bad file is reported before the simulation starts
+        load(KeyframeKickSpec if args.kicker == "keyframe" else KickSpec, args.params)
     check_record(getattr(args, "record", None))
-    if args.kicker != "omni":
-        raise CommandError("--kicker keyframe: the keyframe kick is not built yet (issue 6)")
+    if args.kicker == "keyframe" and args.distance is not None:
+        raise CommandError("--distance: the keyframe kick has one power (its motion); "
+                           "use --kicker omni to ask for a distance")
     return KickTrial(ball_xy=tuple(ball), direction_deg=direction, distance_m=distance,
                      foot=args.foot, ball_velocity_xy=tuple(velocity), seed=args.seed,
                      gui=getattr(args, "gui", False), noise=not args.no_noise,
                      params_path=str(args.params) if args.params else None,
-                     reposition=not args.no_walk,
+                     reposition=not args.no_walk, kicker=args.kicker,
                      record=str(args.record) if getattr(args, "record", None) else None)
 
 
@@ -78,6 +81,10 @@ def run(args: argparse.Namespace) -> int:
           f"{trial.ball_xy[1]:.3f}) m")
     if not result["kicked"]:
         print(f"  not kicked: {result['reason']}")
+    elif result["kicker"] == "keyframe":
+        prep = result["preparation"]
+        print(f"  prepared in {prep['approaches']} approach(es), walking {prep['walk_s']:.1f} s; "
+              f"foot {result['foot']}, contact {result['contact_time_s']:.2f} s after the decision")
     else:
         walk = result["reposition"]
         if walk["walks"]:
