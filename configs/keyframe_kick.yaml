@@ -36,7 +36,7 @@ alignment:
   ball_x_m: 0.17
   ball_y_m: -0.05
   window_x_m: 0.025
-  window_y_m: 0.015
+  window_y_m: 0.01 
   angle_tolerance_deg: 5.0
   aim_offset_deg: -2.5        # the kick goes this much left of the foot's heading: aim right
 

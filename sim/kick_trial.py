@@ -169,7 +169,8 @@ def _estimate_error(agent, robot, world) -> float | None:
 
 
 def _trace_row(world, robot) -> dict:
-    """Ground truth of one cycle: each sole's pose in the other sole's frame (4x4), the ball,
+    """Ground truth of one cycle: each sole's pose in the other sole's frame (4x4), the ball
+    (world, and in the left sole's frame),
     the torso's tilt and z axis, the CoM (world, m), the joint angles and their targets (rad)."""
     left, right = robot.link_pose("l_sole"), robot.link_pose("r_sole")
 
@@ -180,8 +181,11 @@ def _trace_row(world, robot) -> dict:
         return m.tolist()
 
     return {"t": world.time_s, "ball": world.ball_position().tolist(),
+            "ball_in_left_sole": left.to_local(world.ball_position()).tolist(),
             "right_in_left": relative(left, right), "left_in_right": relative(right, left),
             "tilt_deg": math.degrees(robot.torso_tilt()),
+            "torso_yaw_deg": math.degrees(math.atan2(robot.torso_pose().rotation[1, 0],
+                                                     robot.torso_pose().rotation[0, 0])),
             "torso_z_axis": robot.torso_pose().rotation[:, 2].tolist(),
             "com": robot.centre_of_mass().tolist(),
             "joints": robot.joint_state()[0].tolist(), "targets": robot.joint_targets.tolist()}

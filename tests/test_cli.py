@@ -41,6 +41,10 @@ def test_match_records_a_gif(tmp_path):
     (("match", "--duration", "nan"), "--duration: expected a positive finite number"),
     (("match", "--record", "out.avi", "--duration", "1"), "--record: expected a .mp4 or .gif"),
     (("bench", "nothing"), "invalid choice: 'nothing'"),
+    (("kick", "--ball", "0.2,0", "--direction", "left"), "--direction: expected 1"),
+    (("kick", "--kicker", "keyframe", "--ball", "0.2,0", "--direction", "0", "--distance", "1"),
+     "--distance: the keyframe kick has one power"),
+    (("bench", "compare-kicks", "--directions", "0,x"), "--directions: expected"),
 ])
 def test_bad_input_is_one_line_and_exit_2(args, message):
     result = run(*args)

@@ -56,6 +56,29 @@ def test_no_walk_when_at_a_spot_or_too_far(spec):
         plan_reposition(r, spot, float("nan"))
 
 
+@pytest.mark.parametrize("direction_deg", [135.0, -135.0, 180.0])
+def test_a_kick_behind_the_robot_turns_it_first(spec, direction_deg):
+    """Beyond max_direction_deg the walk also turns toward the target, so that the kick then
+    goes at max_direction_deg; its target pose puts the ball at that kick's spot."""
+    r = spec.reposition
+    ball = np.array([0.2, 0.0])
+    walk = plan_reposition(r, ball, direction_deg)
+    excess = abs(direction_deg) - r.max_direction_deg
+    sign = 1.0 if direction_deg > 0 else -1.0  # 180 turns left
+    assert walk.turn_rad == pytest.approx(sign * math.radians(excess))
+    kick_deg = direction_deg - math.degrees(walk.turn_rad)
+    assert abs(kick_deg) == pytest.approx(r.max_direction_deg)
+    assert np.allclose(walk.ball_spot, ball_spot(r, kick_deg, walk.foot))
+    x, y, theta = walk.pose_from_ball()
+    assert theta == pytest.approx(walk.turn_rad)
+    # from the target pose (in a frame at the ball, the robot's heading now) the ball is at the spot
+    c, s = math.cos(theta), math.sin(theta)
+    seen = np.array([c * -x + s * -y, -s * -x + c * -y])
+    assert np.allclose(seen, walk.ball_spot)
+    # the walk's displacement, relative to the robot now, is the same target
+    assert np.allclose(walk.walk, [ball[0] + x, ball[1] + y, theta])
+
+
 def test_unknown_walk_settings_are_a_config_error(tmp_path):
     text = (CONFIG_DIR / "kick.yaml").read_text().replace(
         "    position_gain_per_s: 3.0\n", "    position_gain: 3.0\n")
@@ -95,5 +118,17 @@ def test_a_kick_across_the_body_walks_to_its_spot_first():
 
     result = run_kick_trial(KickTrial(ball_xy=(0.15, -0.05), direction_deg=90.0, seed=3))
     assert result["reposition"]["walks"] >= 1 and "reach" in result["reposition"]["first_refusal"]
+    assert result["kicked"] and not result["fell"]
+    assert abs(result["error_deg"]) < 10.0
+
+
+@pytest.mark.slow
+def test_a_kick_behind_the_robot_turns_and_kicks():
+    """+135 deg is refused from where the robot stands; it walks round by 45 deg and kicks the
+    rest of the way across its body, toward the target."""
+    from sim.kick_trial import KickTrial, run_kick_trial
+
+    result = run_kick_trial(KickTrial(ball_xy=(0.2, 0.0), direction_deg=135.0, seed=0))
+    assert result["reposition"]["walks"] >= 1
     assert result["kicked"] and not result["fell"]
     assert abs(result["error_deg"]) < 10.0
