@@ -17,8 +17,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from agent.kick_decision import KickDecision
-from behaviors.ball_approach import (aligned_pose, alignment_error, choose_foot,
-                                     robot_in_kick_frame, waypoint)
+from behaviors.ball_approach import (aligned_pose, alignment_error, ball_seen_from,
+                                     choose_foot, robot_in_kick_frame, waypoint)
 from behaviors.base import BehaviorManager
 from behaviors.walk.footsteps import relative, wrap_angle
 from configs.keyframe_schema import KeyframeKickSpec
@@ -37,6 +37,7 @@ class KeyframeKickOnce(KickDecision):
     _state: str = field(default="settle", repr=False)  # settle | approach | check | kick
     _walk_started: float = field(default=0.0, repr=False)
     _steady_since: float | None = field(default=None, repr=False)
+    _stopping: bool = field(default=False, repr=False)  # aligned while walking: stop
     _poses: deque = field(default_factory=deque, repr=False)  # (time s, robot pose in K)
 
     def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None:
@@ -98,6 +99,7 @@ class KeyframeKickOnce(KickDecision):
                           settings=dict(self.spec.approach.walk_to_pose))
         self._walk_started = world.time_s
         self._poses.clear()
+        self._stopping = False
         self._state = "approach"
 
     def _smoothed_robot_in_k(self, world: WorldModel) -> np.ndarray:
@@ -116,8 +118,12 @@ class KeyframeKickOnce(KickDecision):
         estimate (vision) and the heading change (IMU), smoothed over the pelvis sway:
         walk_to_pose walks to that frame's origin."""
         robot_k = self._smoothed_robot_in_k(world)
-        target = waypoint(self.spec.approach, robot_k, aligned_pose(self.spec.alignment,
-                                                                    self.kick_foot))
+        a = self.spec.alignment
+        if self._stopping or alignment_error(a, ball_seen_from(robot_k), robot_k[2],
+                                             self.kick_foot, self.spec.approach.stop_within_fraction) is None:
+            self._stopping = True  # aligned: no error left, the walk stops
+            return 0.0, 0.0, 0.0
+        target = waypoint(self.spec.approach.orbit, robot_k, aligned_pose(a, self.kick_foot))
         x, y, theta = relative(target, robot_k)
         return float(x), float(y), float(theta)
 

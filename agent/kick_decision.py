@@ -5,10 +5,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from behaviors.ball_approach import robot_in_kick_frame
+import numpy as np
+
+from behaviors.ball_approach import robot_in_kick_frame, waypoint
 from behaviors.base import BehaviorManager
 from behaviors.kick.reposition import Reposition, plan_reposition
-from behaviors.walk.footsteps import wrap_angle
+from behaviors.walk.footsteps import relative, wrap_angle
 from configs.kick_schema import RepositionSpec
 from world_model.world_model import WorldModel
 
@@ -86,6 +88,7 @@ class KickOnce(KickDecision):
     _state: str = field(default="settle", repr=False)  # settle | kick | walk
     _walk_started: float = field(default=0.0, repr=False)
     _kick_foot: str | None = field(default=None, repr=False)
+    _walk_target: np.ndarray | None = field(default=None, repr=False)  # a turning walk's (ball frame)
 
     def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None:
         self._track_heading(world)
@@ -136,8 +139,15 @@ class KickOnce(KickDecision):
         # by centimetres over a sidestep: the target is the ball at the spot, with the first
         # request's heading, in a frame on the ball (`_pose_from_ball`).
         x, y, theta = walk.pose_from_ball(self.turned_rad)
-        behaviors.request("walk_to_pose", x=x, y=y, theta=theta, pose_estimate=self._pose_from_ball,
-                          settings=dict(self.reposition.walk_to_pose))
+        if walk.turn_rad == 0.0:
+            behaviors.request("walk_to_pose", x=x, y=y, theta=theta,
+                              pose_estimate=self._pose_from_ball,
+                              settings=dict(self.reposition.walk_to_pose))
+        else:  # a turn goes round the ball, through the orbit's waypoints
+            self._walk_target = np.array([x, y, theta])
+            behaviors.request("walk_to_pose", x=0.0, y=0.0, theta=0.0,
+                              pose_estimate=self._pose_from_orbit_waypoint,
+                              settings=dict(self.reposition.walk_to_pose))
         self._walk_started = world.time_s
         self._state = "walk"
 
@@ -145,6 +155,15 @@ class KickOnce(KickDecision):
         """The robot's pose (x, y m, theta rad) in a frame at the ball, with the heading of the
         first kick request, from the ball estimate (robot frame) and the heading change."""
         x, y, theta = robot_in_kick_frame(world.ball.position, self.turned_rad)
+        return float(x), float(y), float(theta)
+
+    def _pose_from_orbit_waypoint(self, world: WorldModel) -> tuple[float, float, float]:
+        """The robot's pose in the frame of the current waypoint around the ball toward the
+        turning walk's target (`behaviors.ball_approach.waypoint`); walk_to_pose walks to
+        that frame's origin."""
+        robot = robot_in_kick_frame(world.ball.position, self.turned_rad)
+        target = waypoint(self.reposition.orbit, robot, self._walk_target)
+        x, y, theta = relative(target, robot)
         return float(x), float(y), float(theta)
 
     def _walking(self, world: WorldModel, behaviors: BehaviorManager) -> None:

@@ -19,9 +19,15 @@ import math
 import numpy as np
 
 from behaviors.walk.footsteps import wrap_angle
-from configs.keyframe_schema import BallApproachSpec, KickAlignmentSpec
+from configs.keyframe_schema import KickAlignmentSpec, OrbitSpec
 
 FEET = ("right", "left")
+
+
+def ball_seen_from(pose_k: np.ndarray) -> np.ndarray:
+    """The ball (K's origin) in the robot frame of a robot at `pose_k` (m)."""
+    c, s = math.cos(pose_k[2]), math.sin(pose_k[2])
+    return np.array([-(c * pose_k[0] + s * pose_k[1]), -(-s * pose_k[0] + c * pose_k[1])])
 
 
 def ball_spot(alignment: KickAlignmentSpec, foot: str) -> np.ndarray:
@@ -67,7 +73,7 @@ def choose_foot(alignment: KickAlignmentSpec, robot_k: np.ndarray, foot: str = "
     return min(FEET, key=lambda f: abs(bearing_gap(robot_k, aligned_pose(alignment, f))))
 
 
-def waypoint(spec: BallApproachSpec, robot_k: np.ndarray, target_k: np.ndarray) -> np.ndarray:
+def waypoint(spec: OrbitSpec, robot_k: np.ndarray, target_k: np.ndarray) -> np.ndarray:
     """The pose (K) to walk toward now: the target itself once the robot is within
     ``direct_within_deg`` of its bearing, else a point ahead on the orbit, facing the ball."""
     gap = bearing_gap(robot_k, target_k)
@@ -80,17 +86,20 @@ def waypoint(spec: BallApproachSpec, robot_k: np.ndarray, target_k: np.ndarray) 
 
 
 def alignment_error(alignment: KickAlignmentSpec, ball_robot: np.ndarray, heading_rad: float,
-                    foot: str) -> str | None:
+                    foot: str, fraction: float = 1.0) -> str | None:
     """None when aligned to kick with `foot` (ball in the window, heading within tolerance of
-    the aim), else what is off. `heading_rad`: the robot's heading from the kick direction."""
+    the aim; both scaled by `fraction`), else what is off. `heading_rad`: the robot's heading
+    from the kick direction."""
     offset = np.asarray(ball_robot, float)[:2] - ball_spot(alignment, foot)
     off_aim = wrap_angle(heading_rad - aim_rad(alignment, foot))
     problems = []
-    if abs(offset[0]) > alignment.window_x_m:
-        problems.append(f"ball {offset[0]:+.3f} m off in x (window {alignment.window_x_m} m)")
-    if abs(offset[1]) > alignment.window_y_m:
-        problems.append(f"ball {offset[1]:+.3f} m off in y (window {alignment.window_y_m} m)")
-    if abs(math.degrees(off_aim)) > alignment.angle_tolerance_deg:
+    window_x, window_y = fraction * alignment.window_x_m, fraction * alignment.window_y_m
+    tolerance = fraction * alignment.angle_tolerance_deg
+    if abs(offset[0]) > window_x:
+        problems.append(f"ball {offset[0]:+.3f} m off in x (window {window_x:g} m)")
+    if abs(offset[1]) > window_y:
+        problems.append(f"ball {offset[1]:+.3f} m off in y (window {window_y:g} m)")
+    if abs(math.degrees(off_aim)) > tolerance:
         problems.append(f"heading {math.degrees(off_aim):+.1f} deg off the aim "
-                        f"(tolerance {alignment.angle_tolerance_deg} deg)")
+                        f"(tolerance {tolerance:g} deg)")
     return "; ".join(problems) or None

@@ -2,7 +2,10 @@
 
 A fixed motion (configs/keyframe_kick.yaml ``motion``: the right foot kicks, the left supports;
 mirrored for the left foot) played from the measured joint angles, open loop, as teams' classic
-keyframe kicks are. It kicks straight ahead of the kicking foot; toward any other direction the
+keyframe kicks are. The support ankle turns against the
+torso's tilt measured by the IMU (`behaviors.motion.stability.ankle_strategy`, the gains of
+``balance``), as teams balance their keyframe motions on the gyroscope. It kicks straight ahead
+of the kicking foot; toward any other direction the
 robot must first walk to the kick's ideal alignment with the ball (`behaviors.ball_approach`,
 driven by `agent.keyframe_kick_decision`).
 
@@ -16,6 +19,7 @@ import numpy as np
 
 from behaviors.base import Behavior
 from behaviors.motion.keyframes import KeyframeMotion, mirror_keyframes
+from behaviors.motion.stability import ankle_strategy
 from configs.keyframe_schema import KeyframeKickSpec
 
 if TYPE_CHECKING:
@@ -45,7 +49,12 @@ class KeyframeKick(Behavior):
 
     def step(self, world: "WorldModel") -> np.ndarray:
         self._elapsed = world.time_s - self._t0
-        return self.motion.at(self._elapsed)
+        b = self.spec.balance
+        support = "left" if self.foot == "right" else "right"
+        weight = 1.0 if self.motion.balancing(self._elapsed) else 0.0
+        return ankle_strategy(self.motion.at(self._elapsed), support,
+                              world.orientation.roll_pitch, world.gyro_radps, b.ankle_gain,
+                              b.ankle_damping_s, weight)
 
     def done(self) -> bool:
         return self.motion is None or self._elapsed >= self.motion.duration_s

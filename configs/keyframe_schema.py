@@ -20,6 +20,8 @@ class KeyframeSpec(Strict):
     duration_s: float = Field(gt=0)
     hold_s: float = Field(ge=0, default=0.0)
     interpolation: Literal["minimum_jerk", "linear"] = "minimum_jerk"
+    balance: bool = Field(default=True, description="a motion's balance feedback acts during "
+                                                    "this keyframe")
     joints_deg: dict[str, float]
 
     @field_validator("joints_deg")
@@ -50,8 +52,8 @@ class KickAlignmentSpec(Strict):
                                   "(the kick's own bias, measured)")
 
 
-class BallApproachSpec(Strict):
-    """The walk to the aligned pose around the ball (behaviors/ball_approach.py)."""
+class OrbitSpec(Strict):
+    """Walking around the ball (behaviors/ball_approach.py `waypoint`)."""
 
     orbit_radius_m: float = Field(gt=0, description="circle around the ball while the robot "
                                                     "is on the wrong side of it")
@@ -59,12 +61,20 @@ class BallApproachSpec(Strict):
                                      "around the ball) to the kick pose, walk straight to it")
     orbit_step_deg: float = Field(gt=0, le=90, description="the orbit's waypoint leads the "
                                                            "robot by this bearing")
+
+
+class BallApproachSpec(Strict):
+    """The walk to the aligned pose around the ball (behaviors/ball_approach.py)."""
+
+    orbit: OrbitSpec
     walk_to_pose: dict[str, float] = Field(
         default_factory=dict, description="walk_to_pose settings (configs/walk.yaml) replaced "
                                           "for the final approach")
     smoothing_s: float = Field(ge=0, description="the robot's pose from the ball is averaged "
                                "over this window while walking: the pelvis, and with it the "
                                "robot frame, sways over each support foot")
+    stop_within_fraction: float = Field(gt=0, le=1, description="the walk stops once aligned "
+                                        "within this fraction of the window and tolerance")
     max_attempts: int = Field(ge=1, description="approaches (walk, stop, check) before giving up")
     timeout_s: float = Field(gt=0, description="the preparation gives up after this")
 
@@ -89,6 +99,14 @@ class SteadySpec(Strict):
     hold_s: float = Field(ge=0, description="steady for this long")
 
 
+class KeyframeBalanceSpec(Strict):
+    """The IMU ankle strategy on the support foot during the motion (the same as the
+    omnidirectional kick's, configs/kick.yaml stability.ankle_gain)."""
+
+    ankle_gain: float = Field(ge=0, description="ankle angle per rad of torso tilt")
+    ankle_damping_s: float = Field(ge=0, description="ankle angle per rad/s of tilt rate")
+
+
 class KeyframeKickSpec(Strict):
     """The baseline kick: a fixed keyframe motion of the right foot (mirrored for the left)
     from the stand posture, after walking to its ideal alignment."""
@@ -97,5 +115,6 @@ class KeyframeKickSpec(Strict):
     alignment: KickAlignmentSpec
     approach: BallApproachSpec
     steady: SteadySpec
+    balance: KeyframeBalanceSpec
     foot: Literal["auto", "left", "right"] = Field(description="auto: the foot whose kick pose "
                                                                "is nearer around the ball")

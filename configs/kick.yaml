@@ -134,7 +134,7 @@ reposition:
   enabled: true
   ball_spots:
     - {inward_deg: 0, x: 0.16, y: -0.06}
-    - {inward_deg: 45, x: 0.15, y: -0.04}
+    - {inward_deg: 45, x: 0.19, y: 0.015}   # the front face: the inner side (x 0.15, y -0.04) kicked 0.3 to 0.9 m, 7 to 69 deg off
     - {inward_deg: 90, x: 0.15, y: 0.03}
   # Kicks away from the support foot (outer side, inward < 0) have small workspaces: 1 to 2 cm
   # across at -45 deg (x 0.18 to 0.19, y -0.13 to -0.14); walks to them ended refused 8 times
@@ -145,6 +145,10 @@ reposition:
   # for a ball ahead) are refused from where the robot stands; the walk then also turns the
   # robot toward the target by the excess, and the kick goes at this angle.
   max_direction_deg: 90
+  orbit:                        # ... around the ball (behaviors/ball_approach.py): walked
+    orbit_radius_m: 0.25        # straight, the turn toward +-135 deg touched the ball in 4 of
+    direct_within_deg: 30.0     # 20 trials (bench compare-kicks)
+    orbit_step_deg: 40.0
   max_ball_speed_mps: 0.05      # a rolling ball is not walked to (the kick follows it or aborts)
   walk_to_pose:                 # configs/walk.yaml's walk_to_pose, for this walk
     position_tolerance_m: 0.02

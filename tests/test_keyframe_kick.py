@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from agent.interface import JOINT_INDEX, JOINT_NAMES
-from behaviors.ball_approach import (aim_rad, aligned_pose, alignment_error, ball_spot,
+from behaviors.ball_approach import (aim_rad, aligned_pose, alignment_error, ball_seen_from, ball_spot,
                                      bearing_gap, choose_foot, robot_in_kick_frame, waypoint)
 from behaviors.keyframe_kick import KeyframeKick
 from behaviors.motion.keyframes import (KeyframeMotion, interpolate, mirror_keyframes,
@@ -26,10 +26,16 @@ def spec() -> KeyframeKickSpec:
     return load(KeyframeKickSpec, KEYFRAME_YAML)
 
 
+class _Orientation:
+    roll_pitch = (0.0, 0.0)
+
+
 class _World:
     def __init__(self):
         self.time_s = 0.0
         self.joint_angles = load(StandSpec, CONFIG_DIR / "stand.yaml").posture_rad
+        self.orientation = _Orientation()
+        self.gyro_radps = np.zeros(3)
 
 
 # --- the keyframe format -----------------------------------------------------------------
@@ -114,8 +120,7 @@ def test_aligned_the_robot_sees_the_ball_at_the_spot_facing_the_aim(spec):
         pose = aligned_pose(a, foot)
         assert pose[2] == pytest.approx(aim_rad(a, foot))
         # the ball (K's origin) seen from the aligned pose is at the spot
-        c, s = math.cos(pose[2]), math.sin(pose[2])
-        ball = np.array([c * -pose[0] + s * -pose[1], -s * -pose[0] + c * -pose[1]])
+        ball = ball_seen_from(pose)
         assert ball == pytest.approx(ball_spot(a, foot))
         assert robot_in_kick_frame(ball, pose[2]) == pytest.approx(pose)
         assert alignment_error(a, ball, pose[2], foot) is None
@@ -129,6 +134,24 @@ def test_alignment_errors_say_what_is_off(spec):
     assert "in y" in alignment_error(a, spot + [0.0, -a.window_y_m - 0.005], aim, "right")
     off = aim + math.radians(a.angle_tolerance_deg + 1.0)
     assert "heading" in alignment_error(a, spot, off, "right")
+    inside = spot + [0.8 * a.window_x_m, 0.0]
+    assert alignment_error(a, inside, aim, "right") is None
+    assert "in x" in alignment_error(a, inside, aim, "right", fraction=0.5)
+
+
+def test_the_support_ankle_balances_except_during_the_strike(spec):
+    kick, world = KeyframeKick(spec), _World()
+    kick.start(world, foot="right")
+    world.orientation.roll_pitch = (0.05, 0.0)  # tilted: the left (support) ankle answers
+    calm = kick.motion.at(0.1)[JOINT_INDEX["LAnkleRoll"]]
+    world.time_s = 0.1
+    assert kick.step(world)[JOINT_INDEX["LAnkleRoll"]] == pytest.approx(
+        calm + spec.balance.ankle_gain * 0.05)
+    strike = sum(f.duration_s + f.hold_s for f in spec.motion[:2]) + 0.01
+    assert not spec.motion[2].balance
+    world.time_s = strike
+    assert kick.step(world)[JOINT_INDEX["LAnkleRoll"]] == pytest.approx(
+        kick.motion.at(strike)[JOINT_INDEX["LAnkleRoll"]])
 
 
 def test_the_foot_is_the_one_nearer_around_the_ball(spec):
@@ -144,7 +167,7 @@ def test_the_foot_is_the_one_nearer_around_the_ball(spec):
 def test_following_the_waypoints_reaches_the_alignment_without_touching_the_ball(spec, direction_deg):
     """A robot that moves a little toward the waypoint each cycle ends aligned, and while it
     is on the wrong side it keeps at the orbit's distance from the ball."""
-    a, approach = spec.alignment, spec.approach
+    a, approach = spec.alignment, spec.approach.orbit
     robot = robot_in_kick_frame(np.array([0.2, 0.0]), -math.radians(direction_deg))
     foot = choose_foot(a, robot)
     target = aligned_pose(a, foot)
@@ -163,7 +186,7 @@ def test_following_the_waypoints_reaches_the_alignment_without_touching_the_ball
 
 
 def test_a_waypoint_on_the_orbit_faces_the_ball(spec):
-    approach = spec.approach
+    approach = spec.approach.orbit
     robot = np.array([0.25, 0.0, math.pi])  # ahead of the ball, facing it: the wrong side
     goal = waypoint(approach, robot, aligned_pose(spec.alignment, "right"))
     assert math.hypot(goal[0], goal[1]) == pytest.approx(approach.orbit_radius_m)

@@ -24,7 +24,7 @@ from behaviors.kick.phases import (SINGLE_SUPPORT, Phase, inverse_time_law, next
 from behaviors.kick.planner import KickPlan, KickPlanner, Refusal
 from behaviors.kick.power import table1_for
 from behaviors.motion.bezier import BezierCurve, CompositePath
-from behaviors.motion.stability import StabilityController, StabilityLimits
+from behaviors.motion.stability import StabilityController, StabilityLimits, ankle_strategy
 from behaviors.stand import minimum_jerk
 from configs.kick_schema import KickSpec, Table1
 
@@ -284,14 +284,8 @@ class OmniKick(Behavior):
         so any tilt is the robot starting to tip over its foot; the CoM check above acts only
         once the CoM has moved, this acts as the tilt begins."""
         st = self.spec.stability
-        roll, pitch = world.orientation.roll_pitch
-        rate = world.gyro_radps
-        prefix = "L" if self.support == "left" else "R"
-        joints[JOINT_INDEX[prefix + "AnkleRoll"]] += weight * (
-            st.ankle_gain * roll + st.ankle_damping_s * rate[0])
-        joints[JOINT_INDEX[prefix + "AnklePitch"]] += weight * (
-            st.ankle_gain * pitch + st.ankle_damping_s * rate[1])
-        return joints
+        return ankle_strategy(joints, self.support, world.orientation.roll_pitch,
+                              world.gyro_radps, st.ankle_gain, st.ankle_damping_s, weight)
 
     def _apply_correction(self, joints: np.ndarray, arm_rad: float, tilt_rad: float) -> np.ndarray:
         """Open an arm by |arm_rad| (the support-side one when positive, the other when

@@ -72,6 +72,10 @@ class KeyframeMotion:
                 return a + interpolate(frame.interpolation, (t - t0) / frame.duration_s) * (b - a)
         return self.segments[0][2].copy()
 
+    def balancing(self, t: float) -> bool:
+        """Whether the keyframe played at time t (s) lets balance feedback act."""
+        return self.segments[self.keyframe_index(t)][1].balance
+
     def keyframe_index(self, t: float) -> int:
         """The index of the keyframe being played at time t (s)."""
         for index in range(len(self.segments) - 1, -1, -1):

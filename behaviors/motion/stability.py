@@ -46,6 +46,21 @@ def com_in_support_frame(model: pin.Model, data: pin.Data, q: np.ndarray,
     return np.array([offset @ forward, offset @ left, offset[2]])
 
 
+def ankle_strategy(joints: np.ndarray, support: str, roll_pitch: tuple[float, float],
+                   rate_radps: np.ndarray, gain: float, damping_s: float,
+                   weight: float = 1.0) -> np.ndarray:
+    """Not in the paper: turn the support ankle against the torso's measured tilt (IMU roll
+    and pitch, rad, times `gain`) and its rate (rad/s, torso frame, times `damping_s`), scaled
+    by `weight`. `joints` (24, rad) is changed in place and returned."""
+    from agent.interface import JOINT_INDEX
+
+    roll, pitch = roll_pitch
+    prefix = "L" if support == "left" else "R"
+    joints[JOINT_INDEX[prefix + "AnkleRoll"]] += weight * (gain * roll + damping_s * rate_radps[0])
+    joints[JOINT_INDEX[prefix + "AnklePitch"]] += weight * (gain * pitch + damping_s * rate_radps[1])
+    return joints
+
+
 def polygon_margin(point, polygon: np.ndarray) -> float:
     """Signed distance (m) from `point` (x, y) to the boundary of the convex CCW `polygon`:
     positive inside (distance to the nearest edge), negative outside."""
