@@ -7,6 +7,7 @@ one more Decision.
 """
 from __future__ import annotations
 
+import logging
 import time
 from dataclasses import dataclass
 from typing import Callable, Protocol
@@ -25,6 +26,8 @@ from configs.keyframe_schema import KeyframeKickSpec
 from configs.kick_schema import KickSpec
 from configs.schema import AgentSpec, StandSpec
 from world_model.world_model import WorldModel
+
+log = logging.getLogger(__name__)
 
 KICK_CONFIG = CONFIG_DIR / "kick.yaml"
 KEYFRAME_KICK_CONFIG = CONFIG_DIR / "keyframe_kick.yaml"
@@ -65,7 +68,9 @@ class AgentConfig:
 
 
 class Decision(Protocol):
-    """Chooses the behavior for this cycle: calls ``behaviors.request(name, **arguments)``."""
+    """Chooses the behavior for this cycle: calls ``behaviors.request(name, **arguments)``.
+    A decision may also have ``outgoing() -> (say, beam)``: a team message (str or None) and a
+    beam pose (x, y, theta field frame, or None) for this cycle's Action."""
 
     def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None: ...
 
@@ -112,17 +117,28 @@ class Agent:
         self.decision = decision or StandStill()
         self.times = StageTimes()
         self.pending_say: str | None = None
+        self.decision_errors = 0
 
     def step(self, perception: Perception) -> Action:
         t0 = time.perf_counter()
         self.world.update(perception)
         t1 = time.perf_counter()
-        self.decision.decide(self.world, self.behaviors)
+        try:
+            self.decision.decide(self.world, self.behaviors)
+        except Exception:  # a faulty decision: this player stands, the game goes on
+            self.decision_errors += 1
+            log.exception("decision raised; standing")
+            self.behaviors.request("stand")
         t2 = time.perf_counter()
         targets = self.behaviors.step(self.world)
         if not self.behaviors.current.owns_head:
             targets = self.head.apply(targets, self.world)
-        action = Action(joint_targets=targets, say=self.pending_say)
+        say, beam = self.pending_say, None
+        outgoing = getattr(self.decision, "outgoing", None)
+        if outgoing is not None:
+            said, beam = outgoing()
+            say = said or say
+        action = Action(joint_targets=targets, say=say, beam=beam)
         self.pending_say = None
         t3 = time.perf_counter()
         self.times.world_model_s += t1 - t0

@@ -13,5 +13,12 @@ formation:
   - {role: defender, x_fraction: -0.28, y_fraction: -0.2}
   - {role: midfielder, x_fraction: -0.15, y_fraction: 0.3}
   - {role: midfielder, x_fraction: -0.15, y_fraction: -0.3}
+# The teams' kicks: the omnidirectional kick, or the keyframe baseline (--opponent).
+kickers: [omni, omni]
+# Passes (sim/match_events.py): completed when the ball, once rolling, passes within
+# pass_success_m of the receiver within pass_watch_s after the kick (the issue's 0.3 m).
+pass_success_m: 0.3
+pass_watch_s: 6.0
+rolling_mps: 0.3
 record_fps: 15
 record_size: [640, 360]

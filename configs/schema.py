@@ -293,3 +293,9 @@ class MatchSpec(Strict):
     formation: list[FormationSlot]
     record_fps: float = Field(gt=0)
     record_size: tuple[int, int]
+    kickers: tuple[Literal["omni", "keyframe"], Literal["omni", "keyframe"]] = Field(
+        description="the two teams' kicks (the second is --opponent)")
+    pass_success_m: float = Field(gt=0, description="a pass is completed when the ball passes "
+                                  "this near the receiver")
+    pass_watch_s: float = Field(gt=0, description="... within this long after the kick")
+    rolling_mps: float = Field(gt=0, description="a kicked ball rolls faster than this")

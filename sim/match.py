@@ -1,9 +1,9 @@
 """Set up and play a match: two teams of agents on a pitch, judged by the referee.
 
-At this stage the agents stand and get up if they fall (the decision layer comes with the
-match issue); the runner
-places both teams at their formation positions, plays for the given duration, prints progress
-and returns a summary with ground-truth measurements (falls, torso tilt, real-time factor).
+Each player runs the decision layer (`agent.soccer_decision`, inside a FallGuard: fallen
+players get up); the runner places both teams at their formation positions, plays for the given
+duration, prints the events as they happen (passes and their outcome, shots, goals, falls) and
+returns a summary with ground-truth measurements (score, passes, falls, real-time factor).
 """
 from __future__ import annotations
 
@@ -14,11 +14,15 @@ from pathlib import Path
 
 import numpy as np
 
-from agent.agent import Agent, AgentConfig, StandStill
+from agent.agent import Agent, AgentConfig
+from agent.soccer_decision import SoccerDecision
 from behaviors.walk.library import FallGuard
 from agent.interface import JOINT_NAMES
 from configs import CONFIG_DIR, load, preset_path
+from configs.kick_schema import KickSpec
 from configs.schema import AgentSpec, FieldSpec, MatchSpec, SimSpec, StandSpec
+from configs.soccer_schema import SoccerSpec
+from sim.match_events import PlayJudge
 from sim.nao_urdf import load_body
 from sim.referee import Referee
 from sim.simulation import Simulation
@@ -27,6 +31,7 @@ SIM_CONFIG = CONFIG_DIR / "sim.yaml"
 MATCH_CONFIG = CONFIG_DIR / "match.yaml"
 AGENT_CONFIG = CONFIG_DIR / "agent.yaml"
 STAND_CONFIG = CONFIG_DIR / "stand.yaml"
+SOCCER_CONFIG = CONFIG_DIR / "soccer.yaml"
 
 
 @dataclass
@@ -41,11 +46,18 @@ class MatchSettings:
     match_config: Path = MATCH_CONFIG
     with_agents: bool = True
     quiet: bool = False
+    opponent: str | None = None  # the second team's kicker; configs/match.yaml's if None
+    params: Path | None = None  # the omnidirectional kick's parameter file
 
 
 def load_agent_config(sim: SimSpec) -> AgentConfig:
     return AgentConfig(agent=load(AgentSpec, AGENT_CONFIG), stand=load(StandSpec, STAND_CONFIG),
                        cycle_s=sim.physics.cycle_s)
+
+
+def team_kickers(settings: MatchSettings, spec: MatchSpec) -> tuple[str, str]:
+    """The kickers of the team on the left and of the one on the right (--opponent)."""
+    return spec.kickers[0], settings.opponent or spec.kickers[1]
 
 
 def formation_pose(spec: MatchSpec, field: FieldSpec, slot: int, side: str):
@@ -69,14 +81,17 @@ def build(settings: MatchSettings) -> tuple[Simulation, MatchSpec]:
     referee = Referee(field, sim_spec.ball.radius, settings.duration_s)
     simulation = Simulation(field, sim_spec, load_body(), referee, seed=settings.seed,
                             gui=settings.gui)
+    if settings.params is not None:
+        agent_config.kick = load(KickSpec, settings.params)
+    soccer = load(SoccerSpec, SOCCER_CONFIG)
     start_angles = np.zeros(len(JOINT_NAMES))  # straight legs: Stand must bend them smoothly
-    for team, side in zip(match_spec.teams, ("left", "right")):
+    for team, side, kicker in zip(match_spec.teams, ("left", "right"), team_kickers(settings, match_spec)):
         for slot in range(settings.team_size):
-            agent = (Agent(agent_config, decision=FallGuard(StandStill()))
-                     if settings.with_agents else None)
-            simulation.add_player(team, slot + 1, side,
-                                  formation_pose(match_spec, field, slot, side),
-                                  start_angles, agent)
+            pose = formation_pose(match_spec, field, slot, side)
+            agent = (Agent(agent_config, decision=FallGuard(SoccerDecision(
+                soccer, slot + 1, pose, kicker, agent_config.kick_spec().reposition,
+                agent_config.keyframe_kick_spec()))) if settings.with_agents else None)
+            simulation.add_player(team, slot + 1, side, pose, start_angles, agent)
     if not settings.with_agents:  # raw stepping holds the start posture
         for player in simulation.players:
             player.robot.command(agent_config.stand.posture_rad)
@@ -94,13 +109,21 @@ def play(settings: MatchSettings, progress=print) -> dict:
         recorder = Recorder(settings.record, simulation.world, match_spec.record_fps,
                             tuple(match_spec.record_size))
     next_report = match_spec.progress_every_s
+    judge = PlayJudge(match_spec.pass_success_m, match_spec.pass_watch_s, match_spec.rolling_mps)
+    printed = 0
     wall_start = time.perf_counter()
     try:
         cycles = int(round(settings.duration_s / simulation.sim.physics.cycle_s))
         for _ in range(cycles):
             simulation.step()
+            judge.update(simulation)
             if recorder is not None:
                 recorder.maybe_capture()
+            if not settings.quiet:
+                for event in simulation.events[printed:]:
+                    if event.kind != "pass_decided":
+                        progress(f"  {event.time_s:7.2f} s  {event.text}")
+                printed = len(simulation.events)
             if not settings.quiet and simulation.world.time_s >= next_report - 1e-9:
                 next_report += match_spec.progress_every_s
                 progress(_progress_line(simulation, time.perf_counter() - wall_start))
@@ -109,7 +132,7 @@ def play(settings: MatchSettings, progress=print) -> dict:
         if recorder is not None:
             recorder.close()
         simulation.close()
-    return _result(simulation, settings, wall_s, recorder)
+    return _result(simulation, settings, wall_s, recorder, judge, team_kickers(settings, match_spec))
 
 
 def _progress_line(simulation: Simulation, wall_s: float) -> str:
@@ -120,7 +143,8 @@ def _progress_line(simulation: Simulation, wall_s: float) -> str:
             f"  falls {falls}  rtf {t / max(wall_s, 1e-9):.1f}")
 
 
-def _result(simulation: Simulation, settings: MatchSettings, wall_s: float, recorder) -> dict:
+def _result(simulation: Simulation, settings: MatchSettings, wall_s: float, recorder,
+            judge: PlayJudge, kickers: tuple[str, str]) -> dict:
     ref, t = simulation.referee, simulation.world.time_s
     players = [{"team": p.team, "number": p.number, "side": p.side, "falls": p.falls,
                 "max_torso_tilt_deg": round(math.degrees(p.max_tilt_rad), 3),
@@ -132,8 +156,15 @@ def _result(simulation: Simulation, settings: MatchSettings, wall_s: float, reco
         "duration_s": round(t, 3), "wall_s": round(wall_s, 3), "rtf": round(t / max(wall_s, 1e-9), 3),
         "score": {"left": ref.score["left"], "right": ref.score["right"]},
         "goals": len(ref.goals), "falls": sum(p.falls for p in simulation.players),
+        "kickers": {"left": kickers[0], "right": kickers[1]},
+        "passes_attempted": len(judge.attempted), "passes_completed": len(judge.completed),
+        "passes_by_side": {side: {"attempted": sum(w.player.side == side for w in judge.attempted),
+                                  "completed": sum(w.player.side == side for w in judge.completed)}
+                           for side in ("left", "right")},
+        "shots": judge.shots,
         "max_torso_tilt_deg": max(pl["max_torso_tilt_deg"] for pl in players),
-        "errors": sum(p.errors for p in simulation.players),
+        "errors": sum(p.errors + (p.agent.decision_errors if p.agent is not None else 0)
+                      for p in simulation.players),
         "agent_wall_s": round(simulation.agent_wall_s, 3),
         "physics_wall_s": round(simulation.physics_wall_s, 3),
     }

@@ -70,6 +70,16 @@ class FallGuard:
         self.state = "normal"  # normal, falling, getting_up, recovering
         self.falls = 0
 
+    def outgoing(self):
+        """The inner decision's team message and beam (see agent.agent.Decision)."""
+        inner = getattr(self.inner, "outgoing", None)
+        return inner() if inner is not None else (None, None)
+
+    @property
+    def down(self) -> bool:
+        """Falling or getting up: the inner decision is not running."""
+        return self.state != "normal"
+
     def decide(self, world, behaviors: BehaviorManager) -> None:
         self.detector.update(world)
         current = behaviors.current_name

@@ -24,6 +24,11 @@ def add_options(parser: argparse.ArgumentParser) -> None:
                         help="players per team (default from configs/match.yaml)")
     parser.add_argument("--duration", type=positive_float, default=None,
                         help="game time to play, seconds (default from configs/match.yaml)")
+    parser.add_argument("--opponent", choices=("omni", "keyframe"), default=None,
+                        help="the second team's kick (default from configs/match.yaml)")
+    parser.add_argument("--params", type=Path, metavar="FILE",
+                        help="omnidirectional kick parameter file for all players "
+                             "(default configs/kick.yaml)")
     parser.add_argument("--record", type=Path, metavar="FILE",
                         help="write a video (.mp4 or .gif) rendered headless")
     parser.add_argument("--sim-config", type=Path, default=SIM_CONFIG, metavar="FILE",
@@ -43,7 +48,12 @@ def run(args: argparse.Namespace) -> int:
     settings = MatchSettings(
         field=args.field or defaults.field, team_size=args.team_size or defaults.team_size,
         duration_s=args.duration or defaults.duration_s, seed=args.seed, gui=args.gui,
-        record=args.record, sim_config=args.sim_config, match_config=args.match_config)
+        record=args.record, sim_config=args.sim_config, match_config=args.match_config,
+        opponent=args.opponent, params=args.params)
+    if args.params is not None:
+        from configs.kick_schema import KickSpec
+
+        load(KickSpec, args.params)
     check_record(settings.record)
     if settings.team_size > len(defaults.formation):
         raise CommandError(f"--team-size: at most {len(defaults.formation)} players per team "
@@ -53,6 +63,7 @@ def run(args: argparse.Namespace) -> int:
     result = play(settings)
     s = result["summary"]
     print(f"final score {s['score']['left']}-{s['score']['right']}  goals {s['goals']}  "
+          f"passes {s['passes_completed']}/{s['passes_attempted']} completed  shots {s['shots']}  "
           f"falls {s['falls']}  max torso tilt {s['max_torso_tilt_deg']:.2f} deg  "
           f"errors {s['errors']}  rtf {s['rtf']:.2f}")
     write_json(args.json, result)

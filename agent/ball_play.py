@@ -1,0 +1,92 @@
+"""The active player's choice, by a utility a reader can follow: a shot at the open part of
+the goal when in range, a pass to an open teammate, or carrying the ball forward.
+
+Each option has a target (field frame, m), a kick distance (m) and a utility; the best one is
+played, and its reason (all the utilities) is logged.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from agent.situation import Situation, segment_distance
+from configs.soccer_schema import BallPlaySpec
+
+PASS, SHOT, DRIBBLE = "pass", "shot", "dribble"
+
+
+@dataclass(frozen=True)
+class Option:
+    kind: str
+    target: np.ndarray  # field frame (m)
+    distance_m: float  # requested rolling distance of the kick (m)
+    utility: float
+    receiver: int | None = None
+    note: str = ""
+
+    def describe(self) -> str:
+        who = f" to #{self.receiver}" if self.receiver is not None else ""
+        return f"{self.kind}{who} ({self.utility:.2f}{', ' + self.note if self.note else ''})"
+
+
+def _open(s: Situation, a, b, spec: BallPlaySpec) -> bool:
+    return all(segment_distance(o, a, b) >= spec.open_m for o in s.opponents)
+
+
+def shot_option(s: Situation, spec: BallPlaySpec) -> Option | None:
+    """At the open point of the goal mouth nearest its middle, when within range."""
+    goal = s.opponent_goal
+    distance = float(np.linalg.norm(goal - s.ball))
+    if distance > spec.shot_range_m:
+        return None
+    half = s.goal_width / 2 - spec.shot_post_margin_m
+    points = [np.array([goal[0], y]) for y in np.linspace(-half, half, spec.shot_samples)]
+    open_points = [p for p in points if _open(s, s.ball, p, spec)]
+    if not open_points:
+        return None
+    target = min(open_points, key=lambda p: abs(p[1]))
+    utility = spec.shot_utility * (1.0 - distance / spec.shot_range_m)
+    # kicked hard: past the line
+    return Option(SHOT, target, spec.max_kick_distance_m, utility,
+                  note=f"{len(open_points)}/{len(points)} of the goal open, {distance:.1f} m")
+
+
+def pass_options(s: Situation, spec: BallPlaySpec) -> list[Option]:
+    options = []
+    for mate in s.mates.values():
+        if mate.fallen or mate.intention == "goalkeeper":
+            continue
+        distance = float(np.linalg.norm(mate.xy - s.ball))
+        if not spec.pass_min_m <= distance <= spec.pass_max_m or not _open(s, s.ball, mate.xy, spec):
+            continue
+        progress = s.forward(mate.xy) - s.forward(s.ball)
+        utility = (spec.pass_utility + spec.pass_progress_weight * progress
+                   - spec.pass_distance_weight * distance)
+        options.append(Option(PASS, mate.xy.copy(), min(spec.kick_power_margin * distance,
+                                                        spec.max_kick_distance_m),
+                              utility, mate.number, f"open, {distance:.1f} m, {progress:+.1f} m forward"))
+    return options
+
+
+def dribble_option(s: Situation, spec: BallPlaySpec) -> Option:
+    """Carry the ball: a short kick toward the opponent goal."""
+    goal = s.opponent_goal
+    direction = (goal - s.ball) / max(float(np.linalg.norm(goal - s.ball)), 1e-9)
+    return Option(DRIBBLE, s.ball + spec.dribble_distance_m * direction, spec.dribble_distance_m,
+                  spec.dribble_utility)
+
+
+def choose(s: Situation, spec: BallPlaySpec) -> tuple[Option, list[Option]]:
+    """The best option and all those considered (best first)."""
+    options = [o for o in [shot_option(s, spec), *pass_options(s, spec), dribble_option(s, spec)]
+               if o is not None]
+    options.sort(key=lambda o: -o.utility)
+    return options[0], options
+
+
+def kick_direction_deg(s: Situation, target) -> float:
+    """The direction (deg) of the target from the ball, in the robot frame (from its heading)."""
+    angle = math.atan2(target[1] - s.ball[1], target[0] - s.ball[0]) - s.pose[2]
+    return math.degrees(math.atan2(math.sin(angle), math.cos(angle)))

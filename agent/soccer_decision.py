@@ -1,0 +1,254 @@
+"""The match decision: play modes, roles, positioning and the active player's ball play.
+
+Every cycle, from the world model only (`agent.situation`): in the referee's beam modes the
+player beams to its formation place and stands; in the opponents' set plays it keeps away from
+the ball; otherwise the team's roles are worked out (`agent.roles`: the player soonest at the
+ball is active, number 1 keeps goal, the others support) and
+
+* the active player walks to the ball (steered by its vision estimate), chooses a pass, a shot
+  or carrying the ball forward (`agent.ball_play`, the reason logged), and kicks: with the
+  omnidirectional kick toward the target from wherever it stands (`agent.kick_decision`), or,
+  in a keyframe team, after walking around the ball to the keyframe kick's alignment
+  (`agent.keyframe_kick_decision`);
+* the goalkeeper and the supporters walk to their places (field pose from the localisation).
+
+Team talk every `say_every_s`: pose, ball and intention. Wrapped in `FallGuard` by the match,
+so a fallen player gets up first.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from agent.ball_play import choose, kick_direction_deg
+from agent.keyframe_kick_decision import KeyframeKickOnce
+from agent.kick_decision import KickOnce
+from agent.roles import (ACTIVE, GOALKEEPER, active_player, goalkeeper_target, role_of,
+                         supporter_index, supporter_target)
+from agent.situation import Situation, situation_from
+from behaviors.base import BehaviorManager
+from behaviors.walk.footsteps import relative
+from configs.keyframe_schema import KeyframeKickSpec
+from configs.kick_schema import RepositionSpec
+from configs.soccer_schema import SoccerSpec
+from world_model.world_model import WorldModel
+
+GAME_OVER = "GameOver"
+BEAM_MODES = ("BeforeKickOff", "Goal_Left", "Goal_Right", "HalfTime")
+KICKERS = ("omni", "keyframe")
+
+
+def set_play_owner(play_mode: str, side: str) -> str | None:
+    """'own' or 'opponent' for a set play (the mode's name ends with the side it is for, as
+    in the league: KickOff_Left, corner_kick_right, ...), None in open play."""
+    if play_mode in BEAM_MODES or play_mode in ("PlayOn", GAME_OVER):
+        return None
+    suffix = play_mode.rsplit("_", 1)[-1].lower()
+    if suffix not in ("left", "right"):
+        return None
+    return "own" if suffix == side else "opponent"
+
+
+@dataclass
+class KickRecord:
+    """One kick the active player decided on, for the match's events and the pass drill."""
+
+    time_s: float
+    kind: str
+    target: tuple[float, float]  # field frame (m)
+    receiver: int | None
+    distance_m: float
+    direction_deg: float  # robot frame at the decision
+    reason: str
+    finished_s: float | None = None
+    kicked: bool | None = None
+
+    def as_dict(self) -> dict:
+        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
+
+@dataclass
+class SoccerDecision:
+    spec: SoccerSpec
+    number: int
+    formation_pose: tuple[float, float, float]  # field frame: where it beams
+    kicker: str = "omni"
+    reposition: RepositionSpec | None = None  # the omnidirectional kick's walks
+    keyframe: KeyframeKickSpec | None = None  # the keyframe kick's alignment
+    kicks: list[KickRecord] = field(default_factory=list)
+    role: str = "supporter"
+    intention: str = "none"
+    _active: int | None = field(default=None, repr=False)
+    _state: str = field(default="play", repr=False)  # play | kick
+    _sub: object | None = field(default=None, repr=False)
+    _sub_started: float = field(default=0.0, repr=False)
+    _field_target: np.ndarray = field(default_factory=lambda: np.zeros(3), repr=False)
+    _beam: tuple | None = field(default=None, repr=False)
+    _beamed_in: str | None = field(default=None, repr=False)
+    _say: str | None = field(default=None, repr=False)
+    _last_say_s: float = field(default=-math.inf, repr=False)
+    _situation: Situation | None = field(default=None, repr=False)
+
+    def __post_init__(self) -> None:
+        if self.kicker not in KICKERS:
+            raise ValueError(f"kicker must be one of {KICKERS}, got {self.kicker!r}")
+
+    # --- the Decision protocol ------------------------------------------------------------
+
+    def outgoing(self) -> tuple[str | None, tuple | None]:
+        say, beam = self._say, self._beam
+        self._say = self._beam = None
+        return say, beam
+
+    def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None:
+        s = situation_from(world, self.number)
+        self._situation = s
+        self._talk(world)
+        if s.play_mode == GAME_OVER:
+            self._reset(behaviors)
+            return
+        if s.play_mode in BEAM_MODES:
+            self._beam_to_formation(world, behaviors, s.play_mode)
+            return
+        self._beamed_in = None
+        if self._state == "kick":  # committed: finish the kick whatever the roles say
+            self._kicking(world, behaviors)
+            return
+        self._active = active_player(s, self.spec.roles, self._active)
+        owner = set_play_owner(s.play_mode, s.side)
+        self.role = role_of(s, self.spec.roles, self._active)
+        if owner == "opponent" or (owner == "own" and self.role != ACTIVE):
+            self._keep_away(s, behaviors)
+        elif self.role == ACTIVE:
+            self._play_ball(world, behaviors, s)
+        elif self.role == GOALKEEPER:
+            self.intention = "goalkeeper"
+            self._walk_to(goalkeeper_target(s, self.spec.support), behaviors)
+        else:
+            self.intention = "support"
+            index = supporter_index(s, self.spec.roles, self._active)
+            self._walk_to(supporter_target(s, self.spec.support, index), behaviors)
+
+    # --- modes ----------------------------------------------------------------------------
+
+    def _reset(self, behaviors: BehaviorManager) -> None:
+        self._state, self._sub, self.intention = "play", None, "none"
+        behaviors.request("stand")
+
+    def _beam_to_formation(self, world: WorldModel, behaviors: BehaviorManager, mode: str) -> None:
+        if self._beamed_in != mode:
+            self._beamed_in = mode
+            self._beam = tuple(float(v) for v in self.formation_pose)
+            world.notify_beam(*self._beam)
+        self._reset(behaviors)
+
+    def _keep_away(self, s: Situation, behaviors: BehaviorManager) -> None:
+        """The other team's set play (or ours, taken by the active player): stand off."""
+        self.intention = "wait"
+        if s.ball is None:
+            behaviors.request("stand")
+            return
+        keep = self.spec.set_play_keep_away_m
+        if self.role == GOALKEEPER:
+            target = goalkeeper_target(s, self.spec.support)
+        else:
+            target = supporter_target(s, self.spec.support, supporter_index(s, self.spec.roles, None))
+        offset = target[:2] - s.ball
+        if np.linalg.norm(offset) < keep:
+            away = offset / max(float(np.linalg.norm(offset)), 1e-9)
+            target = np.array([*(s.ball + keep * away), target[2]])
+        self._walk_to(target, behaviors)
+
+    def _talk(self, world: WorldModel) -> None:
+        if world.time_s - self._last_say_s >= self.spec.say_every_s:
+            self._last_say_s = world.time_s
+            self._say = world.team_message(self.intention)
+
+    # --- positioning ------------------------------------------------------------------------
+
+    def _walk_to(self, target: np.ndarray, behaviors: BehaviorManager) -> None:
+        """Walk to a field pose; the target may move every cycle without restarting the walk."""
+        self._field_target = np.asarray(target, float)
+        behaviors.request("walk_to_pose", x=0.0, y=0.0, theta=0.0,
+                          pose_estimate=self._pose_from_field_target)
+
+    def _pose_from_field_target(self, world: WorldModel) -> tuple[float, float, float]:
+        x, y, theta = relative(self._field_target, world.pose)
+        return float(x), float(y), float(theta)
+
+    # --- ball play ----------------------------------------------------------------------------
+
+    def _ball_robot(self, world: WorldModel, s: Situation) -> np.ndarray | None:
+        """The ball in the robot frame: own estimate, else the field estimate (heard)."""
+        if world.ball.known:
+            return np.asarray(world.ball.position[:2], float)
+        if s.ball is None:
+            return None
+        x, y, _ = relative(s.pose, [s.ball[0], s.ball[1], 0.0])
+        return np.array([x, y])
+
+    def _play_ball(self, world: WorldModel, behaviors: BehaviorManager, s: Situation) -> None:
+        ball = self._ball_robot(world, s)
+        if ball is None:
+            self.intention = "search"
+            behaviors.request("stand")
+            return
+        a = self.spec.approach
+        near_x, far_x, half_y = a.ready_window_m
+        distance = float(np.hypot(*ball))
+        ready = (self.kicker == "keyframe" and distance <= a.keyframe_handover_m) or (
+            near_x <= ball[0] <= far_x and abs(ball[1]) <= half_y)
+        if ready and world.ball.known and s.ball is not None:
+            self._start_kick(world, behaviors, s)
+            return
+        self.intention = "go_to_ball"
+        behaviors.request("walk_to_pose", x=0.0, y=0.0, theta=0.0,
+                          pose_estimate=self._pose_from_ball_target,
+                          settings=dict(a.walk_to_pose))
+
+    def _pose_from_ball_target(self, world: WorldModel) -> tuple[float, float, float]:
+        """The robot's pose in the frame of the place `stop_distance_m` short of the ball on
+        the line from the robot to it, facing the ball (from the ball estimate, robot frame)."""
+        s = self._situation
+        ball = self._ball_robot(world, s) if s is not None else None
+        if ball is None:
+            return 0.0, 0.0, 0.0
+        distance = float(np.hypot(*ball))
+        bearing = math.atan2(ball[1], ball[0])
+        return float(self.spec.approach.stop_distance_m - distance), 0.0, float(-bearing)
+
+    def _start_kick(self, world: WorldModel, behaviors: BehaviorManager, s: Situation) -> None:
+        option, options = choose(s, self.spec.ball_play)
+        direction = kick_direction_deg(s, option.target)
+        reason = " > ".join(o.describe() for o in options)
+        self.kicks.append(KickRecord(world.time_s, option.kind, tuple(float(v) for v in option.target),
+                                     option.receiver, option.distance_m, round(direction, 1), reason))
+        k = self.spec.kick
+        if self.kicker == "omni":
+            self._sub = KickOnce(direction, option.distance_m, "auto", k.settle_s,
+                                 k.max_ball_sigma_m, reposition=self.reposition)
+        else:
+            self._sub = KeyframeKickOnce(direction, None, "auto", k.settle_s, k.max_ball_sigma_m,
+                                         spec=self.keyframe)
+        self._sub_started = world.time_s
+        self._state = "kick"
+        self.intention = "pass" if option.kind == "pass" else "kick"
+        self._kicking(world, behaviors)
+
+    def _kicking(self, world: WorldModel, behaviors: BehaviorManager) -> None:
+        self._sub.decide(world, behaviors)
+        over = self._sub.finished and behaviors.current.done()
+        if over or world.time_s - self._sub_started > self.spec.kick.give_up_s:
+            record = self.kicks[-1]
+            record.finished_s = world.time_s
+            record.kicked = bool(over and self._sub_kicked(behaviors))
+            self._state, self._sub = "play", None
+
+    def _sub_kicked(self, behaviors: BehaviorManager) -> bool:
+        """Whether the kick was played (not refused, not given up)."""
+        if isinstance(self._sub, KeyframeKickOnce):
+            return self._sub.given_up is None
+        return behaviors.behaviors["kick"].log.refused is None
+

@@ -1,0 +1,54 @@
+# The match decision layer: roles, positions and the active player's choice
+# (agent/roles.py, agent/ball_play.py, agent/soccer_decision.py). Schema: configs/soccer_schema.py.
+roles:
+  goalkeeper_number: 1
+  walk_speed_mps: 0.25           # time to the ball, as every player estimates it for all
+  turn_speed_radps: 1.0
+  fallen_penalty_s: 8.0          # a fallen player needs about 6 s to get up
+  active_hysteresis_s: 2.0       # the active player keeps the ball unless another is 2 s sooner
+  keeper_clears_within_m: 1.2
+
+support:
+  # Attacking direction +x: the first supporter ahead and to one side of the ball, the second
+  # behind and to the other (y mirrored to the ball's far side from the nearer touch line).
+  offsets_m: [[1.2, 1.0], [-1.0, -1.2], [0.0, 2.0]]
+  field_margin_m: 0.3
+  keep_from_ball_m: 0.8
+  keep_from_mate_m: 0.7
+  open_shift_m: 0.5
+  goalkeeper_line_m: 0.25
+  goalkeeper_follow: 0.5
+
+ball_play:
+  shot_range_m: 3.0
+  shot_utility: 1.0
+  shot_samples: 7
+  shot_post_margin_m: 0.15
+  pass_min_m: 0.8
+  pass_max_m: 3.5
+  pass_utility: 0.4
+  pass_progress_weight: 0.25
+  pass_distance_weight: 0.05
+  open_m: 0.35
+  dribble_utility: 0.35
+  dribble_distance_m: 0.8
+  kick_power_margin: 1.1
+  max_kick_distance_m: 2.0
+
+approach:
+  stop_distance_m: 0.17
+  ready_window_m: [0.12, 0.24, 0.10]
+  keyframe_handover_m: 0.45
+  walk_to_pose:
+    position_tolerance_m: 0.03
+    angle_tolerance_deg: 8.0
+    slow_down_distance_m: 0.4
+    hysteresis: 3.0
+
+kick:
+  settle_s: 0.4
+  max_ball_sigma_m: 0.02
+  give_up_s: 30.0
+
+say_every_s: 0.2
+set_play_keep_away_m: 1.0

@@ -1,0 +1,84 @@
+"""Schema of configs/soccer.yaml: the match decision layer (agent/roles.py, agent/ball_play.py,
+agent/soccer_decision.py). SI units unless a key says otherwise (`*_deg`)."""
+from __future__ import annotations
+
+from pydantic import Field
+
+from configs.schema import Strict
+
+
+class RolesSpec(Strict):
+    goalkeeper_number: int = Field(ge=1)
+    walk_speed_mps: float = Field(gt=0, description="time to the ball: distance at this speed ...")
+    turn_speed_radps: float = Field(gt=0, description="... plus the turn toward it at this rate")
+    fallen_penalty_s: float = Field(ge=0, description="... plus this for a fallen player")
+    active_hysteresis_s: float = Field(ge=0, description="the active player keeps the ball "
+                                       "unless another reaches it this much sooner")
+    keeper_clears_within_m: float = Field(gt=0, description="the goalkeeper plays the ball "
+                                          "nearer than this to its goal")
+
+
+class SupportSpec(Strict):
+    """Supporters take places relative to the ball (attacking direction +x, y mirrored for
+    the second supporter) and keep clear of the ball and of teammates."""
+
+    offsets_m: list[tuple[float, float]] = Field(min_length=1)
+    field_margin_m: float = Field(ge=0, description="targets kept this far inside the lines")
+    keep_from_ball_m: float = Field(gt=0)
+    keep_from_mate_m: float = Field(gt=0)
+    open_shift_m: float = Field(ge=0, description="sideways shift away from an opponent that "
+                                "blocks the pass from the ball")
+    goalkeeper_line_m: float = Field(gt=0, description="the keeper stands this far in front of "
+                                     "its goal line ...")
+    goalkeeper_follow: float = Field(ge=0, le=1, description="... at this fraction of the "
+                                     "ball's y, within the goal's width")
+
+
+class BallPlaySpec(Strict):
+    """The active player's choice: a pass, a shot or carrying the ball forward, by utility."""
+
+    shot_range_m: float = Field(gt=0)
+    shot_utility: float = Field(description="a shot from point blank; falls linearly to 0 at "
+                                "shot_range_m")
+    shot_samples: int = Field(ge=2, description="points across the goal mouth tried as targets")
+    shot_post_margin_m: float = Field(ge=0)
+    pass_min_m: float = Field(gt=0)
+    pass_max_m: float = Field(gt=0)
+    pass_utility: float = Field(description="a pass's base utility ...")
+    pass_progress_weight: float = Field(ge=0, description="... plus this per m the receiver is "
+                                        "nearer the opponent goal than the ball ...")
+    pass_distance_weight: float = Field(ge=0, description="... minus this per m of pass")
+    open_m: float = Field(gt=0, description="a line (pass, shot) is open when no opponent is "
+                          "nearer than this to it")
+    dribble_utility: float
+    dribble_distance_m: float = Field(gt=0)
+    kick_power_margin: float = Field(gt=0, description="passes are kicked this factor farther "
+                                     "than the receiver (the ball should reach, not stop short)")
+    max_kick_distance_m: float = Field(gt=0)
+
+
+class ApproachSpec(Strict):
+    """Walking to the ball before a kick: the ball ends this far ahead, between the feet."""
+
+    stop_distance_m: float = Field(gt=0)
+    ready_window_m: tuple[float, float, float] = Field(description="kick once the ball is at x "
+                                                       "in [a, b] ahead, |y| <= c (robot frame)")
+    keyframe_handover_m: float = Field(gt=0, description="the keyframe kicker walks around the "
+                                       "ball from this distance on")
+    walk_to_pose: dict[str, float] = Field(default_factory=dict)
+
+
+class KickSettleSpec(Strict):
+    settle_s: float = Field(ge=0)
+    max_ball_sigma_m: float = Field(gt=0)
+    give_up_s: float = Field(gt=0, description="a kick not done within this is abandoned")
+
+
+class SoccerSpec(Strict):
+    roles: RolesSpec
+    support: SupportSpec
+    ball_play: BallPlaySpec
+    approach: ApproachSpec
+    kick: KickSettleSpec
+    say_every_s: float = Field(gt=0, description="team talk period")
+    set_play_keep_away_m: float = Field(gt=0, description="in the opponents' set plays")
