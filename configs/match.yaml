@@ -15,3 +15,23 @@ formation:
   - {role: midfielder, x_fraction: -0.15, y_fraction: -0.3}
 record_fps: 15
 record_size: [640, 360]
+# The referee (sim/referee.py), after the RoboCup 3D Simulation League's server. Times are
+# simulated seconds, distances metres.
+referee:
+  halves: 2
+  half_duration_s: 180.0
+  first_kick_off: left      # the right side kicks off the second half
+  kick_off_delay_s: 1.0     # BeforeKickOff: players beam to their formation, the clock waits
+  goal_pause_s: 3.0         # Goal_Left/Right, then a kick-off for the conceding team
+  half_time_pause_s: 3.0
+  set_play_timeout_s:       # the team with the set play has this long to touch the ball
+    kick_off_s: 15.0
+    kick_in_s: 15.0
+    corner_kick_s: 15.0
+    goal_kick_s: 15.0
+  free_kick_exclusion_radius_m: 1.0   # 3D league: 2 m on its 30 x 20 m field
+  move_intruders: true
+  intruder_clearance_m: 0.1
+  kick_in_inset_m: 0.0      # on the touch line where the ball left
+  corner_inset_m: 0.0       # on the corner
+  goal_kick_distance_m: 0.6 # the front edge of the spl goal area, on the goal's axis

@@ -282,6 +282,45 @@ class FormationSlot(Strict):
     theta_deg: float = 0.0
 
 
+class SetPlayTimeouts(Strict):
+    """How long each set play waits for its team to touch the ball before play goes on (s)."""
+
+    kick_off_s: float = Field(gt=0)
+    kick_in_s: float = Field(gt=0)
+    corner_kick_s: float = Field(gt=0)
+    goal_kick_s: float = Field(gt=0)
+
+
+class RefereeSpec(Strict):
+    """The referee's rules (the `referee:` section of configs/match.yaml), after the RoboCup 3D
+    Simulation League's server. Distances in metres, times in seconds of simulated time."""
+
+    halves: int = Field(ge=1)
+    half_duration_s: float = Field(gt=0, description="game time of one half")
+    first_kick_off: Literal["left", "right"] = Field(
+        description="the side kicking off the first half; the other side kicks off the second")
+    kick_off_delay_s: float = Field(ge=0, description="BeforeKickOff before the first kick-off "
+                                                      "(the clock stands still; beam allowed)")
+    goal_pause_s: float = Field(ge=0, description="Goal_Left/Right before the conceding team's "
+                                                  "kick-off (the clock runs; beam allowed)")
+    half_time_pause_s: float = Field(ge=0, description="between the halves (the clock stands "
+                                                       "still; beam allowed)")
+    set_play_timeout_s: SetPlayTimeouts
+    free_kick_exclusion_radius_m: float = Field(
+        gt=0, description="opponents of the team taking a kick-in, corner or goal kick keep this "
+                          "far from the ball (at a kick-off: the centre circle)")
+    move_intruders: bool = Field(description="the simulator moves opponents found inside the "
+                                             "exclusion zone out of it, as the 3D server does")
+    intruder_clearance_m: float = Field(ge=0, description="moved intruders end this far beyond "
+                                                          "the exclusion zone's edge")
+    kick_in_inset_m: float = Field(ge=0, description="kick-in ball this far inside the touch line "
+                                                     "(0: on the line, where it left)")
+    corner_inset_m: float = Field(ge=0, description="corner ball this far inside both lines "
+                                                    "from the corner")
+    goal_kick_distance_m: float = Field(gt=0, description="goal-kick ball this far in front of "
+                                                          "the goal line, on the goal's axis")
+
+
 class MatchSpec(Strict):
     """Default match settings (configs/match.yaml)."""
 
@@ -293,3 +332,4 @@ class MatchSpec(Strict):
     formation: list[FormationSlot]
     record_fps: float = Field(gt=0)
     record_size: tuple[int, int]
+    referee: RefereeSpec
