@@ -16,9 +16,9 @@ import numpy as np
 from agent.interface import Action, GameState, Perception
 from configs.schema import FieldSpec, RobotBody, SimSpec
 from sim.perception import Sensors, Snapshot
-from sim.referee import Referee
+from sim.referee import PlayerState, Referee
 from sim.robot import SimRobot
-from sim.world import SimWorld
+from sim.world import ContactWatch, SimWorld
 
 log = logging.getLogger(__name__)
 
@@ -38,6 +38,7 @@ class Player:
     max_tilt_rad: float = 0.0
     errors: int = 0
     inbox: list[tuple[int, str]] = field(default_factory=list)
+    ball_contact: ContactWatch | None = None  # ground truth for the referee's last touch
 
     @property
     def team(self) -> str:
@@ -63,6 +64,9 @@ class Simulation:
 
     def __init__(self, field_spec: FieldSpec, sim: SimSpec, body: RobotBody, referee: Referee,
                  seed: int = 0, gui: bool = False) -> None:
+        """`referee`: ``Referee(field, ball_radius, duration_s)`` for free play (experiments) or
+        ``Referee.for_match(field, ball_radius, rules)`` for the league's rules; its events are
+        also logged here (``events``, with the referee's ``kind``)."""
         self.sim, self.referee = sim, referee
         self.world = SimWorld(field_spec, sim, body, gui=gui, seed=seed)
         self.players: list[Player] = []
@@ -74,8 +78,10 @@ class Simulation:
     def add_player(self, team: str, number: int, side: str, pose: tuple[float, float, float],
                    joint_angles: np.ndarray, agent: AgentLike | None) -> Player:
         robot = self.world.add_robot(team, number, pose[:2], pose[2], joint_angles)
-        player = Player(robot, agent, Sensors(robot, self.sim, side), side)
+        player = Player(robot, agent, Sensors(robot, self.sim, side), side,
+                        ball_contact=self.world.watch_contact(self.world.ball_id, robot.id))
         self.players.append(player)
+        self.referee.team_names.setdefault(side, team)
         return player
 
     def log_event(self, kind: str, text: str) -> None:
@@ -109,15 +115,46 @@ class Simulation:
         t1 = time.perf_counter()
         self.world.step_cycle()
         self.cycle += 1
-        goal = self.referee.update(self.sim.physics.cycle_s, self.world.ball_position())
-        if goal is not None:
-            self.log_event("goal", f"GOAL for {goal.scoring_side}: "
-                                   f"{self.referee.score['left']}-{self.referee.score['right']}")
-            self.world.place_ball((0.0, 0.0))
+        self._referee_step()
         self._watch_falls()
         t2 = time.perf_counter()
         self.agent_wall_s += t1 - t0
         self.physics_wall_s += t2 - t1
+
+    def _touches(self) -> list[tuple[str, int]]:
+        """Who touched the ball during the last cycle (any physics step), earliest first."""
+        touched = []
+        for player in self.players:
+            watch = player.ball_contact
+            if watch is not None and watch.first_time_s is not None:
+                touched.append((watch.first_time_s, player.side, player.number))
+                watch.first_time_s = None  # re-armed: the watch fires again at the next contact
+        return [(side, number) for _, side, number in sorted(touched)]
+
+    def _referee_step(self) -> None:
+        """The referee judges the cycle from ground truth; the ball is held where it says, and
+        opponents inside a set play's exclusion zone are moved out if the rules say so."""
+        ref = self.referee
+        players = ([PlayerState(p.side, p.number, tuple(p.robot.torso_pose().position[:2]))
+                    for p in self.players] if ref.set_play is not None else [])
+        for event in ref.update(self.sim.physics.cycle_s, self.world.ball_position(),
+                                self._touches(), players):
+            self.log_event(event.kind, event.text())
+        if ref.ball_hold is not None:
+            self.world.place_ball(ref.ball_hold)
+        if ref.rules is not None and ref.rules.move_intruders:
+            for intrusion in ref.intrusions:
+                self._move_intruder(intrusion)
+
+    def _move_intruder(self, intrusion) -> None:
+        player = next((p for p in self.players if p.side == intrusion.side
+                       and p.number == intrusion.number), None)
+        if player is None or player.robot.is_fallen():  # a fallen robot is not stood up for free
+            return
+        pose = player.robot.torso_pose()
+        yaw = float(np.arctan2(pose.rotation[1, 0], pose.rotation[0, 0]))
+        angles, _ = player.robot.joint_state()
+        player.robot.place(intrusion.target_xy, yaw, angles)
 
     def _act(self, player: Player, perception: Perception) -> Action | None:
         try:
