@@ -367,15 +367,21 @@ def test_a_bad_referee_value_names_the_key(tmp_path):
 
 # --- in the simulator ------------------------------------------------------------------------
 
-def test_a_ball_rolled_over_a_touch_line_is_a_kick_in_on_the_line(spl_field, sim_spec, rules):
+def _simulation(spl_field, sim_spec, rules):
+    """A match referee whose kick-off times out into PlayOn after 0.1 s (no kicker needed)."""
     from sim.nao_urdf import load_body
     from sim.simulation import Simulation
 
-    # No players: the kick-off times out into PlayOn after 0.1 s.
     timeouts = rules.set_play_timeout_s.model_copy(update={"kick_off_s": 0.1})
     ref = match_referee(spl_field, rules, kick_off_delay_s=0.0, set_play_timeout_s=timeouts)
-    simulation = Simulation(spl_field, sim_spec, load_body(), ref, seed=0)
+    return Simulation(spl_field, sim_spec, load_body(), ref, seed=0), ref
+
+
+def test_a_ball_rolled_over_a_touch_line_is_a_kick_in_on_the_line(spl_field, sim_spec, rules,
+                                                                  stand_angles):
+    simulation, ref = _simulation(spl_field, sim_spec, rules)
     try:
+        near = simulation.add_player("blue", 1, "left", (-2.0, 0.0, 0.0), stand_angles, None)
         simulation.step()
         assert ref.play_mode == "KickOff_Left"
         assert simulation.world.ball_position()[:2] == pytest.approx([0.0, 0.0])
@@ -383,6 +389,7 @@ def test_a_ball_rolled_over_a_touch_line_is_a_kick_in_on_the_line(spl_field, sim
             simulation.step()
         assert ref.play_mode == PLAY_ON
         hw = spl_field.width / 2
+        near.robot.place((1.0, hw - 0.6), 0.0, stand_angles)  # will be too near the kick-in
         simulation.world.place_ball((1.0, hw - 0.3), velocity_xy=(0.2, 1.5))
         for _ in range(100):
             simulation.step()
@@ -395,6 +402,34 @@ def test_a_ball_rolled_over_a_touch_line_is_a_kick_in_on_the_line(spl_field, sim
             simulation.step()
         assert simulation.world.ball_position()[:2] == pytest.approx([x_exit, hw], abs=1e-3)
         assert np.linalg.norm(simulation.world.ball_velocity()) < 0.05
+        # The left robot stood 0.6 m from the ball: moved out of the exclusion radius.
+        distance = np.linalg.norm(near.robot.torso_pose().position[:2] - ref.ball_hold)
+        assert distance > rules.free_kick_exclusion_radius_m
         assert any(e.kind == "kick_in" for e in simulation.events)
+        assert ref.events[-1].kind == "kick_in" and ref.events[-1].side == "right"
+    finally:
+        simulation.close()
+
+
+def test_the_last_touch_comes_from_the_ball_contacts(spl_field, sim_spec, rules, stand_angles):
+    simulation, ref = _simulation(spl_field, sim_spec, rules)
+    try:
+        simulation.add_player("blue", 1, "left", (-1.0, 0.0, 0.0), stand_angles, None)
+        simulation.add_player("red", 2, "right", (1.0, 0.0, np.pi), stand_angles, None)
+        for _ in range(6):
+            simulation.step()
+        assert ref.play_mode == PLAY_ON and ref.last_touch is None
+        simulation.world.place_ball((1.5, 0.0), velocity_xy=(-1.2, 0.0))  # into red's feet
+        for _ in range(50):
+            simulation.step()
+            if ref.last_touch is not None:
+                break
+        assert ref.last_touch == ("right", 2)
+        simulation.world.place_ball((-1.5, 0.0), velocity_xy=(1.2, 0.0))  # into blue's heels
+        for _ in range(50):
+            simulation.step()
+            if ref.last_touch != ("right", 2):
+                break
+        assert ref.last_touch == ("left", 1)
     finally:
         simulation.close()
