@@ -27,7 +27,9 @@ walk:
     pelvis_height_m: 0.235       # pelvis above the ground (stand posture: 0.229)
     torso_pitch_deg: 0.0         # forward lean of the torso
     torso_pitch_per_mps_deg: 0 # extra lean per m/s of forward speed
-    zmp_offset_x_m: 0.01         # ZMP reference ahead of the ankle, sole frame
+    zmp_offset_x_m: 0.015        # ZMP reference ahead of the ankle, sole frame (the sole spans
+                                 # -0.048..+0.088 m; the walk's falls are backward tips: at 0.01
+                                 # 0.33 m/s forward held on 5 of 8 seeds, here 7 of 8, at 0.02 none)
     zmp_inward_m: 0.01          # ZMP reference toward the other foot, sole frame
   swing:
     height_m: 0.02              # swing foot lift
@@ -58,11 +60,23 @@ walk:
     tilt_roll_gain: 0
     tilt_deadband_deg: 0
     give_way_tilt_deg: 35.0
-    # Step adjustment: the swing foot's footstep moves along the walking direction by these
-    # gains times the torso pitch (beyond the lean) and its rate, at most step_adjust_max_m.
+    # Step adjustment (capture-point-like, while the foot swings; the footstep moves in its own
+    # sole frame): along the foot by the pitch gains times the torso pitch beyond the lean
+    # (less step_pitch_deadband_deg) and its rate, at most step_adjust_max_m; and sideways
+    # toward the side the torso rolls to (only outward, away from the support foot) by the roll
+    # gains, at most step_adjust_max_lateral_m, weighted by the planned sideways speed:
+    # |vy| / step_roll_full_sideways_mps, at most 1 (off walking straight or turning on the
+    # spot: there it made the 0.33 m/s forward walk fall on 3 of 4 seeds). The pitch adjustment
+    # is off: at 0.2 m/rad (even beyond a 4 deg dead band) that walk fell on 7 of 8 seeds (3 of 8
+    # without it).
     step_pitch_gain_m_per_rad: 0
     step_pitch_rate_gain_m_per_radps: 0
     step_adjust_max_m: 0.03
+    step_pitch_deadband_deg: 0
+    step_roll_gain_m_per_rad: 0.07
+    step_roll_rate_gain_m_per_radps: 0   # the filtered rate made it worse (tried 0.01-0.03)
+    step_adjust_max_lateral_m: 0.03
+    step_roll_full_sideways_mps: 0.05
     # Heading hold: the IMU heading is steered toward the integral of the commanded turn rate
     # (feet slip in yaw), adding at most heading_correction_max_radps to the turn command.
     heading_gain_per_s: 1.0

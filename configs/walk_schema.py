@@ -82,6 +82,11 @@ class WalkBalanceSpec(Strict):
     step_pitch_gain_m_per_rad: float
     step_pitch_rate_gain_m_per_radps: float
     step_adjust_max_m: float = Field(ge=0)
+    step_pitch_deadband_deg: float = Field(ge=0)
+    step_roll_gain_m_per_rad: float
+    step_roll_rate_gain_m_per_radps: float
+    step_adjust_max_lateral_m: float = Field(ge=0)
+    step_roll_full_sideways_mps: float = Field(ge=0)
     heading_gain_per_s: float = Field(ge=0)
     heading_correction_max_radps: float = Field(ge=0)
     heading_hold_max_turn_radps: float = Field(ge=0)

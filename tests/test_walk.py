@@ -12,6 +12,7 @@ from behaviors.motion.robot_model import RobotModel
 from behaviors.walk.footsteps import LEFT, RIGHT, FootstepPlanner, compose, relative
 from behaviors.walk.gait import GaitGenerator
 from behaviors.walk.library import load_getup_config, load_walk_config
+from behaviors.walk.walk import lateral_step_shift
 from behaviors.walk.zmp_preview import PreviewController, PreviewTracker, solve_dare
 from behaviors.walk_to_pose import WalkToPoseController
 from configs import CONFIG_DIR, ConfigError, load
@@ -236,6 +237,21 @@ def _rot_y(a):
 def _rot_x(a):
     c, s = math.cos(a), math.sin(a)
     return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def test_lateral_step_adjustment_moves_the_landing_spot_outward_only():
+    """A torso roll toward the swing foot's side moves its footstep outward (capped); a roll
+    toward the support foot never moves it inward (the feet must not collide)."""
+    gain, max_m = 0.1, 0.03
+    roll = math.radians(5.0)  # +: toward the right
+    right_out = lateral_step_shift(roll, 0.0, RIGHT, gain, 0.0, max_m)
+    left_out = lateral_step_shift(-roll, 0.0, LEFT, gain, 0.0, max_m)
+    assert right_out == pytest.approx(-gain * roll)
+    assert left_out == pytest.approx(gain * roll)
+    assert lateral_step_shift(-roll, 0.0, RIGHT, gain, 0.0, max_m) == 0.0
+    assert lateral_step_shift(roll, 0.0, LEFT, gain, 0.0, max_m) == 0.0
+    assert lateral_step_shift(math.radians(60.0), 0.0, RIGHT, gain, 0.0, max_m) == pytest.approx(-max_m)
+    assert lateral_step_shift(0.0, 0.0, LEFT, gain, 0.0, max_m) == 0.0
 
 
 def test_fall_detection_on_synthetic_imu_data():

@@ -31,7 +31,7 @@ from behaviors.base import Behavior
 from behaviors.fall import torso_rate
 from behaviors.motion.leg_ik import LegIK, rpy_from_pose12
 from behaviors.motion.robot_model import RobotModel
-from behaviors.walk.footsteps import LEFT, RIGHT, compose, relative, wrap_angle
+from behaviors.walk.footsteps import LEFT, RIGHT, compose, relative, side_sign, wrap_angle
 from behaviors.walk.gait import GaitFrame, GaitGenerator, minimum_jerk
 from configs.walk_schema import WalkSpec
 
@@ -199,25 +199,47 @@ class Walk(Behavior):
             self.gait.land()
 
     def _adjust_step(self) -> None:
-        """Capture-point-like step adjustment: while the torso pitches forward (backward) the
-        swing foot's footstep moves forward (backward) along the walking direction, in
-        proportion to the pitch beyond the lean and to the pitch rate."""
+        """Capture-point-like step adjustment of the swing foot's footstep, while it swings:
+        forward (backward) along the walking direction while the torso pitches forward
+        (backward), in proportion to the pitch beyond the lean and to the pitch rate; and
+        outward (away from the support foot) while the torso rolls toward the swing foot's
+        side, in proportion to the roll and the roll rate (never inward: the feet must not
+        collide)."""
         b = self.spec.balance
         st = self.gait.step
-        if st is None or self.gait.mode != "walking" or (b.step_pitch_gain_m_per_rad == 0.0
-                                                          and b.step_pitch_rate_gain_m_per_radps == 0.0):
+        pitch_on = b.step_pitch_gain_m_per_rad != 0.0 or b.step_pitch_rate_gain_m_per_radps != 0.0
+        roll_on = b.step_roll_gain_m_per_rad != 0.0 or b.step_roll_rate_gain_m_per_radps != 0.0
+        if st is None or self.gait.mode != "walking" or not (pitch_on or roll_on):
             return
         phase = st.single_support_phase(self.gait.t)
         if not 0.0 <= phase < self.spec.swing.touchdown_fraction:
             return
-        _, pitch = self._roll_pitch_now
+        roll, pitch = self._roll_pitch_now
         lean = math.radians(self.spec.stance.torso_pitch_deg)
-        shift = b.step_pitch_gain_m_per_rad * (pitch - lean) + b.step_pitch_rate_gain_m_per_radps * self._gyro[1]
-        shift = min(max(shift, -b.step_adjust_max_m), b.step_adjust_max_m)
+        pitch_err = _deadband(pitch - lean, math.radians(b.step_pitch_deadband_deg))
+        dx = b.step_pitch_gain_m_per_rad * pitch_err + b.step_pitch_rate_gain_m_per_radps * self._gyro[1]
+        dx = min(max(dx, -b.step_adjust_max_m), b.step_adjust_max_m)
+        dy = self._lateral_weight() * lateral_step_shift(roll, self._gyro[0], st.swing, b.step_roll_gain_m_per_rad,
+                                           b.step_roll_rate_gain_m_per_radps, b.step_adjust_max_lateral_m)
         if self._planned_target is None or self._planned_target[0] is not st:
             self._planned_target = (st, st.target.pose.copy())
         base = self._planned_target[1]
-        st.target = replace(st.target, pose=compose(base, (shift, 0.0, 0.0)))
+        if dx == 0.0 and dy == 0.0:  # no adjustment: the planned footstep exactly
+            st.target = replace(st.target, pose=base.copy())
+            return
+        st.target = replace(st.target, pose=compose(base, (dx, dy, 0.0)))
+
+    def _lateral_weight(self) -> float:
+        """Weight (0..1) of the lateral step adjustment: the planned sideways speed (m/s, robot
+        frame) over step_roll_full_sideways_mps, at most 1. Walking straight forward, backward
+        or turning on the spot the lateral adjustment is off (those gaits are stable laterally,
+        and the adjustment only disturbs them); the lateral sway grows in sideways walking.
+        step_roll_full_sideways_mps = 0 gives the whole weight always."""
+        b = self.spec.balance
+        vy = abs(float(self.gait.planner.velocity[1]))
+        if b.step_roll_full_sideways_mps <= 0.0:
+            return 1.0
+        return min(1.0, vy / b.step_roll_full_sideways_mps)
 
     def _balance(self, q: np.ndarray, frame: GaitFrame) -> np.ndarray:
         b = self.spec.balance
@@ -240,6 +262,16 @@ class Walk(Behavior):
 
     def _roll_pitch(self) -> tuple[float, float]:
         return self._roll_pitch_now
+
+
+def lateral_step_shift(roll: float, roll_rate: float, swing: str, gain_m_per_rad: float,
+                       rate_gain_m_per_radps: float, max_m: float) -> float:
+    """Sideways move (m, +: left) of the swing foot's footstep for a torso roll (rad, +: toward
+    the right) and roll rate (rad/s): toward the side the torso falls to, only outward (to the
+    swing foot's side, away from the support foot), at most `max_m`."""
+    shift = -(gain_m_per_rad * roll + rate_gain_m_per_radps * roll_rate)
+    outward = shift * side_sign(swing)
+    return side_sign(swing) * min(max(outward, 0.0), max_m)
 
 
 def _imu_heading(world: "WorldModel") -> float:
