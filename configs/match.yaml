@@ -1,7 +1,6 @@
 # Default match: 3 vs 3 on the SPL field.
 field: spl
 team_size: 3
-duration_s: 60.0
 progress_every_s: 10.0
 teams: [blue, red]
 # Kick-off formation of the team on the left side (the other team is mirrored), as fractions of

@@ -326,7 +326,6 @@ class MatchSpec(Strict):
 
     field: str
     team_size: int = Field(ge=1, le=11)
-    duration_s: float = Field(gt=0)
     progress_every_s: float = Field(gt=0)
     teams: tuple[str, str]
     formation: list[FormationSlot]

@@ -22,7 +22,7 @@ from configs import CONFIG_DIR, load, preset_path
 from configs.kick_schema import KickSpec
 from configs.schema import AgentSpec, FieldSpec, MatchSpec, SimSpec, StandSpec
 from configs.soccer_schema import SoccerSpec
-from sim.match_events import PlayJudge
+from sim.match_events import PlayJudge, soccer_decision
 from sim.nao_urdf import load_body
 from sim.referee import Referee
 from sim.simulation import Simulation
@@ -38,7 +38,9 @@ SOCCER_CONFIG = CONFIG_DIR / "soccer.yaml"
 class MatchSettings:
     field: str
     team_size: int
-    duration_s: float
+    duration_s: float | None = None  # stop after this much game time (None: at GameOver)
+    halves: int | None = None  # None: configs/match.yaml referee.halves
+    half_duration_s: float | None = None  # None: the config's
     seed: int = 0
     gui: bool = False
     record: Path | None = None
@@ -78,7 +80,8 @@ def build(settings: MatchSettings) -> tuple[Simulation, MatchSpec]:
     field = load(FieldSpec, preset_path("field", settings.field))
     sim_spec = load(SimSpec, settings.sim_config)
     agent_config = load_agent_config(sim_spec)
-    referee = Referee(field, sim_spec.ball.radius, settings.duration_s)
+    referee = Referee.for_match(field, sim_spec.ball.radius, match_spec.referee,
+                                halves=settings.halves, half_duration_s=settings.half_duration_s)
     simulation = Simulation(field, sim_spec, load_body(), referee, seed=settings.seed,
                             gui=settings.gui)
     if settings.params is not None:
@@ -113,8 +116,9 @@ def play(settings: MatchSettings, progress=print) -> dict:
     printed = 0
     wall_start = time.perf_counter()
     try:
-        cycles = int(round(settings.duration_s / simulation.sim.physics.cycle_s))
-        for _ in range(cycles):
+        referee = simulation.referee
+        while not referee.finished and (settings.duration_s is None
+                                        or referee.game_time_s < settings.duration_s - 1e-9):
             simulation.step()
             judge.update(simulation)
             if recorder is not None:
@@ -145,7 +149,7 @@ def _progress_line(simulation: Simulation, wall_s: float) -> str:
 
 def _result(simulation: Simulation, settings: MatchSettings, wall_s: float, recorder,
             judge: PlayJudge, kickers: tuple[str, str]) -> dict:
-    ref, t = simulation.referee, simulation.world.time_s
+    ref, t = simulation.referee, simulation.world.time_s  # t: simulated, pauses included
     players = [{"team": p.team, "number": p.number, "side": p.side, "falls": p.falls,
                 "max_torso_tilt_deg": round(math.degrees(p.max_tilt_rad), 3),
                 "errors": p.errors,
@@ -153,6 +157,7 @@ def _result(simulation: Simulation, settings: MatchSettings, wall_s: float, reco
                for p in simulation.players]
     summary = {
         "field": settings.field, "team_size": settings.team_size, "seed": settings.seed,
+        "game_time_s": round(ref.game_time_s, 3), "halves": ref.halves,
         "duration_s": round(t, 3), "wall_s": round(wall_s, 3), "rtf": round(t / max(wall_s, 1e-9), 3),
         "score": {"left": ref.score["left"], "right": ref.score["right"]},
         "goals": len(ref.goals), "falls": sum(p.falls for p in simulation.players),
@@ -171,4 +176,8 @@ def _result(simulation: Simulation, settings: MatchSettings, wall_s: float, reco
     if recorder is not None:
         summary["recording"] = {"file": str(settings.record), "frames": recorder.frames}
     return {"summary": summary, "players": players,
-            "events": [e.as_dict() for e in simulation.events]}
+            "events": [e.as_dict() for e in simulation.events],
+            "referee_events": [e.as_dict() for e in ref.events],
+            "kicks": [{"team": p.team, "number": p.number, **record.as_dict()}
+                      for p in simulation.players if soccer_decision(p) is not None
+                      for record in soccer_decision(p).kicks]}

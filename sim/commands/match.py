@@ -22,8 +22,12 @@ def add_options(parser: argparse.ArgumentParser) -> None:
                         "(spl, sim3d) or a YAML file; default from configs/match.yaml")
     parser.add_argument("--team-size", type=positive_int, default=None,
                         help="players per team (default from configs/match.yaml)")
+    parser.add_argument("--halves", type=positive_int, default=None,
+                        help="number of halves (default from configs/match.yaml referee)")
+    parser.add_argument("--half-duration", type=positive_float, default=None, metavar="S",
+                        help="game time per half, seconds (default from configs/match.yaml)")
     parser.add_argument("--duration", type=positive_float, default=None,
-                        help="game time to play, seconds (default from configs/match.yaml)")
+                        help="stop after this much game time, seconds (default: the whole match)")
     parser.add_argument("--opponent", choices=("omni", "keyframe"), default=None,
                         help="the second team's kick (default from configs/match.yaml)")
     parser.add_argument("--params", type=Path, metavar="FILE",
@@ -47,7 +51,8 @@ def run(args: argparse.Namespace) -> int:
     preset_path("field", args.field or defaults.field)
     settings = MatchSettings(
         field=args.field or defaults.field, team_size=args.team_size or defaults.team_size,
-        duration_s=args.duration or defaults.duration_s, seed=args.seed, gui=args.gui,
+        duration_s=args.duration, halves=args.halves, half_duration_s=args.half_duration,
+        seed=args.seed, gui=args.gui,
         record=args.record, sim_config=args.sim_config, match_config=args.match_config,
         opponent=args.opponent, params=args.params)
     if args.params is not None:
@@ -58,8 +63,13 @@ def run(args: argparse.Namespace) -> int:
     if settings.team_size > len(defaults.formation):
         raise CommandError(f"--team-size: at most {len(defaults.formation)} players per team "
                            f"(the formation in {args.match_config} has that many slots)")
+    halves = settings.halves or defaults.referee.halves
+    half_s = settings.half_duration_s or defaults.referee.half_duration_s
+    kickers = (defaults.kickers[0], settings.opponent or defaults.kickers[1])
     print(f"match: {settings.team_size} vs {settings.team_size} on '{settings.field}', "
-          f"{settings.duration_s:g} s, seed {settings.seed}")
+          f"{halves} x {half_s:g} s" + (f" (stopping at {settings.duration_s:g} s)"
+                                        if settings.duration_s else "")
+          + f", {kickers[0]} vs {kickers[1]} kicks, seed {settings.seed}")
     result = play(settings)
     s = result["summary"]
     print(f"final score {s['score']['left']}-{s['score']['right']}  goals {s['goals']}  "

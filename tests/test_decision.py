@@ -1,0 +1,128 @@
+"""The match decision layer: set plays, roles and places, and the active player's choice."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from agent.ball_play import DRIBBLE, PASS, SHOT, choose, kick_direction_deg, pass_options, shot_option
+from agent.roles import (ACTIVE, GOALKEEPER, SUPPORTER, active_player, goalkeeper_target,
+                         role_of, supporter_target, time_to_ball)
+from agent.situation import Mate, Situation, segment_distance
+from agent.soccer_decision import set_play_owner
+from configs import CONFIG_DIR, ConfigError, load
+from configs.soccer_schema import SoccerSpec
+
+
+@pytest.fixture(scope="module")
+def spec() -> SoccerSpec:
+    return load(SoccerSpec, CONFIG_DIR / "soccer.yaml")
+
+
+def situation(pose=(0.0, 0.0, 0.0), ball=(0.5, 0.0), mates=(), opponents=(), side="left", number=2):
+    return Situation(number=number, pose=np.array(pose, float), ball=np.array(ball, float),
+                     mates={m.number: m for m in mates},
+                     opponents=[np.array(o, float) for o in opponents],
+                     attack=1.0 if side == "left" else -1.0, half_length=4.5, half_width=3.0,
+                     goal_width=1.5, side=side)
+
+
+def mate(number, xy, heading=0.0, fallen=False):
+    return Mate(number, np.array(xy, float), heading, fallen)
+
+
+def test_set_plays_belong_to_the_side_named_in_the_mode():
+    assert set_play_owner("KickOff_Left", "left") == "own"
+    assert set_play_owner("corner_kick_right", "left") == "opponent"
+    assert set_play_owner("KickIn_Right", "right") == "own"
+    assert set_play_owner("PlayOn", "left") is None
+    assert set_play_owner("Goal_Left", "left") is None  # a beam mode, not a set play
+
+
+def test_the_player_soonest_at_the_ball_is_active_and_keeps_it(spec):
+    r = spec.roles
+    s = situation(pose=(0.0, 0.0, 0.0), ball=(1.0, 0.0), mates=[mate(3, (0.5, 0.0))])
+    assert active_player(s, r) == 3
+    assert role_of(s, r, 3) == SUPPORTER
+    # the previous active player keeps the ball unless another is clearly sooner
+    s = situation(pose=(0.3, 0.0, 0.0), ball=(1.0, 0.0), mates=[mate(3, (0.5, 0.0))])
+    assert active_player(s, r, previous=2) == 2
+    # a fallen teammate is slower by its get-up
+    s = situation(pose=(0.0, 0.0, 0.0), ball=(1.0, 0.0), mates=[mate(3, (0.5, 0.0), fallen=True)])
+    assert active_player(s, r) == 2
+    assert time_to_ball((0, 0, math.pi), (1, 0), r) > time_to_ball((0, 0, 0.0), (1, 0), r)
+
+
+def test_the_goalkeeper_plays_the_ball_only_near_its_goal(spec):
+    r = spec.roles
+    keeper = r.goalkeeper_number
+    s = situation(pose=(-4.2, 0.0, 0.0), ball=(-2.0, 0.0), number=keeper,
+                  mates=[mate(2, (1.0, 0.0))])
+    assert active_player(s, r) == 2 and role_of(s, r, 2) == GOALKEEPER
+    s = situation(pose=(-4.2, 0.0, 0.0), ball=(-3.9, 0.2), number=keeper,
+                  mates=[mate(2, (1.0, 0.0))])
+    assert active_player(s, r) == keeper and role_of(s, r, keeper) == ACTIVE
+
+
+def test_supporters_stand_clear_inside_the_field_facing_the_ball(spec):
+    s = situation(ball=(4.2, 2.8), mates=[mate(3, (4.0, 2.0))])
+    for index in range(len(spec.support.offsets_m)):
+        x, y, heading = supporter_target(s, spec.support, index)
+        assert abs(x) <= 4.5 - spec.support.field_margin_m + 1e-9
+        assert abs(y) <= 3.0 - spec.support.field_margin_m + 1e-9
+        to_ball = math.atan2(2.8 - y, 4.2 - x)
+        assert abs(math.remainder(heading - to_ball, 2 * math.pi)) < 1e-9
+    x, y, _ = supporter_target(situation(ball=(0.0, 0.0)), spec.support, 0)
+    assert math.hypot(x, y) >= spec.support.keep_from_ball_m - 1e-9
+    assert x > 0  # the first supporter is ahead of the ball (attacking +x)
+    x, _, _ = supporter_target(situation(ball=(0.0, 0.0), side="right"), spec.support, 0)
+    assert x < 0
+
+
+def test_the_goalkeeper_stands_before_its_goal_within_the_posts(spec):
+    x, y, _ = goalkeeper_target(situation(ball=(-2.0, 2.5)), spec.support)
+    assert x == pytest.approx(-4.5 + spec.support.goalkeeper_line_m)
+    assert 0 < y <= 0.75
+    x, _, _ = goalkeeper_target(situation(ball=(0.0, 0.0), side="right"), spec.support)
+    assert x == pytest.approx(4.5 - spec.support.goalkeeper_line_m)
+
+
+def test_a_shot_needs_range_and_an_open_goal(spec):
+    b = spec.ball_play
+    near = situation(ball=(3.0, 0.3))
+    shot = shot_option(near, b)
+    assert shot is not None and shot.kind == SHOT and shot.target[0] == 4.5
+    assert choose(near, b)[0].kind == SHOT
+    assert shot_option(situation(ball=(-1.0, 0.0)), b) is None  # out of range
+    # a wall of defenders on the goal line closes every point of the mouth
+    wall = [(4.4, y) for y in np.linspace(-0.75, 0.75, 6)]
+    assert shot_option(situation(ball=(3.0, 0.0), opponents=wall), b) is None
+
+
+def test_passes_go_forward_to_open_teammates(spec):
+    b = spec.ball_play
+    forward, back = mate(3, (1.5, 1.0)), mate(4, (-1.5, 0.0))
+    s = situation(ball=(0.0, 0.0), mates=[forward, back])
+    best, options = choose(s, b)
+    assert best.kind == PASS and best.receiver == 3
+    assert {o.kind for o in options} >= {PASS, DRIBBLE}
+    assert best.distance_m == pytest.approx(b.kick_power_margin * math.hypot(1.5, 1.0))
+    blocked = situation(ball=(0.0, 0.0), mates=[forward], opponents=[(0.75, 0.5)])
+    assert pass_options(blocked, b) == []
+    assert choose(blocked, b)[0].kind == DRIBBLE
+    assert pass_options(situation(ball=(0.0, 0.0), mates=[mate(3, (1.5, 1.0), fallen=True)]), b) == []
+
+
+def test_the_kick_direction_is_the_targets_bearing_from_the_ball_in_the_robot_frame():
+    s = situation(pose=(0.0, 0.0, math.pi / 2), ball=(0.0, 0.2))
+    assert kick_direction_deg(s, (1.0, 0.2)) == pytest.approx(-90.0)
+    assert segment_distance((0.5, 1.0), (0, 0), (1, 0)) == pytest.approx(1.0)
+    assert segment_distance((2.0, 0.0), (0, 0), (1, 0)) == pytest.approx(1.0)
+
+
+def test_a_mistyped_soccer_key_is_named(tmp_path):
+    bad = tmp_path / "soccer.yaml"
+    bad.write_text((CONFIG_DIR / "soccer.yaml").read_text().replace("shot_range_m", "shot_rang_m"))
+    with pytest.raises(ConfigError, match=r"soccer.yaml: key 'ball_play.shot_rang_m': unknown key"):
+        load(SoccerSpec, bad)
