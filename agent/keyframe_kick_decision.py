@@ -36,7 +36,6 @@ class KeyframeKickOnce(KickDecision):
     kick_foot: str | None = None
     _state: str = field(default="settle", repr=False)  # settle | approach | check | kick
     _walk_started: float = field(default=0.0, repr=False)
-    _steady_since: float | None = field(default=None, repr=False)
     _stopping: bool = field(default=False, repr=False)  # aligned while walking: stop
     _poses: deque = field(default_factory=deque, repr=False)  # (time s, robot pose in K)
 
@@ -56,20 +55,8 @@ class KeyframeKickOnce(KickDecision):
             if behaviors.current_name == "keyframe_kick" and behaviors.current.done():
                 self.finished = True
                 behaviors.request("stand")
-        elif self._ball_settled(world, behaviors) and self._steady(world):
+        elif self._ball_settled(world, behaviors) and self._steady(world, self.spec.steady):
             self._decide_from_here(world, behaviors)
-
-    def _steady(self, world: WorldModel) -> bool:
-        """The torso has been steady (IMU tilt and rate) for `steady.hold_s`."""
-        s = self.spec.steady
-        still = (world.orientation.tilt <= math.radians(s.max_tilt_deg)
-                 and float(np.linalg.norm(world.gyro_radps[:2])) <= s.max_rate_radps)
-        if not still:
-            self._steady_since = None
-            return False
-        if self._steady_since is None:
-            self._steady_since = world.time_s
-        return world.time_s - self._steady_since >= s.hold_s
 
     def _robot_in_k(self, world: WorldModel) -> np.ndarray:
         """The robot's pose in the kick frame K (`behaviors.ball_approach`)."""

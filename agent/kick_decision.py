@@ -11,6 +11,7 @@ from behaviors.ball_approach import robot_in_kick_frame, waypoint
 from behaviors.base import BehaviorManager
 from behaviors.kick.reposition import Reposition, plan_reposition
 from behaviors.walk.footsteps import relative, wrap_angle
+from configs.keyframe_schema import SteadySpec
 from configs.kick_schema import RepositionSpec
 from world_model.world_model import WorldModel
 
@@ -32,6 +33,7 @@ class KickDecision:
     turned_rad: float = 0.0  # the robot's heading change since the decision (IMU)
     _seen_since: float | None = field(default=None, repr=False)
     _heading0: float | None = field(default=None, repr=False)
+    _steady_since: float | None = field(default=None, repr=False)
 
     @property
     def ball_seen_since(self) -> float | None:
@@ -53,6 +55,17 @@ class KickDecision:
             behaviors.request("stand")
             return False
         return True
+
+    def _steady(self, world: WorldModel, spec: SteadySpec) -> bool:
+        """The torso has been steady (IMU tilt and rate about x and y) for `spec.hold_s`."""
+        still = (world.orientation.tilt <= math.radians(spec.max_tilt_deg)
+                 and math.hypot(world.gyro_radps[0], world.gyro_radps[1]) <= spec.max_rate_radps)
+        if not still:
+            self._steady_since = None
+            return False
+        if self._steady_since is None:
+            self._steady_since = world.time_s
+        return world.time_s - self._steady_since >= spec.hold_s
 
     def _track_heading(self, world: WorldModel) -> None:
         """The heading change since the first kick request: the torso's yaw in the IMU's
@@ -106,6 +119,8 @@ class KickOnce(KickDecision):
     def _settle(self, world: WorldModel, behaviors: BehaviorManager) -> None:
         if not self._ball_settled(world, behaviors):
             return
+        if self.walks and not self._steady(world, self.reposition.steady):
+            return  # after a walk the body sways for a while: kick from a still stance
         arguments = {"direction_deg": self._direction_now(), "foot": self._kick_foot or self.foot}
         if self.distance_m is not None:
             arguments["distance_m"] = self.distance_m

@@ -77,6 +77,7 @@ class SoccerDecision:
     kicker: str = "omni"
     reposition: RepositionSpec | None = None  # the omnidirectional kick's walks
     keyframe: KeyframeKickSpec | None = None  # the keyframe kick's alignment
+    placed: bool = False  # set up at formation_pose by the experiment (as after a beam)
     kicks: list[KickRecord] = field(default_factory=list)
     role: str = "supporter"
     intention: str = "none"
@@ -103,6 +104,9 @@ class SoccerDecision:
         return say, beam
 
     def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None:
+        if self.placed:  # the pose is known as after a beam (drills without set plays)
+            self.placed = False
+            world.notify_beam(*self.formation_pose)
         s = situation_from(world, self.number)
         self._situation = s
         self._talk(world)
@@ -252,3 +256,28 @@ class SoccerDecision:
             return self._sub.given_up is None
         return behaviors.behaviors["kick"].log.refused is None
 
+
+
+@dataclass
+class StandAndTalk:
+    """A teammate that only stands (facing where it was placed) and tells the team where it
+    is: the receiver of the pass drill."""
+
+    pose: tuple[float, float, float]
+    say_every_s: float
+    _placed: bool = field(default=False, repr=False)
+    _last_say_s: float = field(default=-math.inf, repr=False)
+    _say: str | None = field(default=None, repr=False)
+
+    def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None:
+        if not self._placed:
+            self._placed = True
+            world.notify_beam(*self.pose)
+        if world.time_s - self._last_say_s >= self.say_every_s:
+            self._last_say_s = world.time_s
+            self._say = world.team_message("receive")
+        behaviors.request("stand")
+
+    def outgoing(self) -> tuple[str | None, tuple | None]:
+        say, self._say = self._say, None
+        return say, None

@@ -149,6 +149,10 @@ reposition:
     orbit_radius_m: 0.25        # straight, the turn toward +-135 deg touched the ball in 4 of
     direct_within_deg: 30.0     # 20 trials (bench compare-kicks)
     orbit_step_deg: 40.0
+  steady:                       # after a walk the kick waits for a still torso (IMU), as the
+    max_tilt_deg: 3.0           # keyframe kick does: 7 of 20 kicks fell after the turning
+    max_rate_radps: 0.1         # walk toward +-135 deg (bench compare-kicks, seed 0)
+    hold_s: 0.3
   max_ball_speed_mps: 0.05      # a rolling ball is not walked to (the kick follows it or aborts)
   walk_to_pose:                 # configs/walk.yaml's walk_to_pose, for this walk
     position_tolerance_m: 0.02

@@ -6,7 +6,7 @@ from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
-from configs.keyframe_schema import OrbitSpec
+from configs.keyframe_schema import OrbitSpec, SteadySpec
 from configs.schema import Strict
 
 
@@ -144,6 +144,7 @@ class RepositionSpec(Strict):
     max_direction_deg: float = Field(gt=0, le=180, description="kicks farther to a side turn "
                                      "the robot by the excess first")
     orbit: OrbitSpec = Field(description="a walk that turns goes around the ball")
+    steady: SteadySpec = Field(description="after a walk, the kick waits for a still torso")
     max_ball_speed_mps: float = Field(ge=0, description="no walk toward a ball rolling faster")
     walk_to_pose: dict[str, float] = Field(
         default_factory=dict, description="walk_to_pose settings (configs/walk.yaml) that this "

@@ -19,6 +19,15 @@ kickers: [omni, omni]
 pass_success_m: 0.3
 pass_watch_s: 6.0
 rolling_mps: 0.3
+# bench pass: a passer with the ball 0.2 m ahead, in its own half facing the opponent goal; the
+# receiver at each distance and angle from its heading, standing and talking.
+pass_drill:
+  field: spl
+  passer_pose: [-1.5, 0.0, 0.0]
+  ball_ahead_m: 0.2
+  distances_m: [1.0, 2.0, 3.0]
+  angles_deg: [-90, -60, -30, 0, 30, 60, 90]
+  timeout_s: 40.0
 record_fps: 15
 record_size: [640, 360]
 # The referee (sim/referee.py), after the RoboCup 3D Simulation League's server. Times are

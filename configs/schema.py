@@ -321,6 +321,17 @@ class RefereeSpec(Strict):
                                                           "the goal line, on the goal's axis")
 
 
+class PassDrillSpec(Strict):
+    """`bench pass` (sim/benchmarks/pass_drill.py)."""
+
+    field: str
+    passer_pose: tuple[float, float, float] = Field(description="field frame (m, rad)")
+    ball_ahead_m: float = Field(gt=0)
+    distances_m: list[float] = Field(min_length=1)
+    angles_deg: list[float] = Field(min_length=1, description="from the passer's heading")
+    timeout_s: float = Field(gt=0)
+
+
 class MatchSpec(Strict):
     """Default match settings (configs/match.yaml)."""
 
@@ -337,4 +348,5 @@ class MatchSpec(Strict):
                                   "this near the receiver")
     pass_watch_s: float = Field(gt=0, description="... within this long after the kick")
     rolling_mps: float = Field(gt=0, description="a kicked ball rolls faster than this")
+    pass_drill: PassDrillSpec
     referee: RefereeSpec

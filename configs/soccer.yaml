@@ -30,7 +30,7 @@ ball_play:
   pass_progress_weight: 0.25
   pass_distance_weight: 0.05
   open_m: 0.35
-  dribble_utility: 0.35
+  dribble_utility: 0.2            # below a 3 m sideways pass (0.25): passes are preferred
   dribble_distance_m: 0.8
   kick_power_margin: 1.1
   max_kick_distance_m: 2.0
