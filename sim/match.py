@@ -18,6 +18,7 @@ from agent.agent import Agent, AgentConfig, StandStill
 from behaviors.walk.library import FallGuard
 from agent.interface import JOINT_NAMES
 from configs import CONFIG_DIR, load, preset_path
+from configs.kick_schema import KickSpec
 from configs.schema import AgentSpec, FieldSpec, MatchSpec, SimSpec, StandSpec
 from sim.nao_urdf import load_body
 from sim.referee import Referee
@@ -41,6 +42,7 @@ class MatchSettings:
     match_config: Path = MATCH_CONFIG
     with_agents: bool = True
     quiet: bool = False
+    kick_params: Path | None = None  # the agents' KickSpec file (default configs/kick.yaml)
 
 
 def load_agent_config(sim: SimSpec) -> AgentConfig:
@@ -66,6 +68,8 @@ def build(settings: MatchSettings) -> tuple[Simulation, MatchSpec]:
     field = load(FieldSpec, preset_path("field", settings.field))
     sim_spec = load(SimSpec, settings.sim_config)
     agent_config = load_agent_config(sim_spec)
+    if settings.kick_params is not None:
+        agent_config.kick = load(KickSpec, settings.kick_params)
     referee = Referee(field, sim_spec.ball.radius, settings.duration_s)
     simulation = Simulation(field, sim_spec, load_body(), referee, seed=settings.seed,
                             gui=settings.gui)

@@ -28,6 +28,9 @@ def add_options(parser: argparse.ArgumentParser) -> None:
                         help="write a video (.mp4 or .gif) rendered headless")
     parser.add_argument("--sim-config", type=Path, default=SIM_CONFIG, metavar="FILE",
                         help="physics and sensor settings (default configs/sim.yaml)")
+    parser.add_argument("--params", type=Path, metavar="FILE",
+                        help="the agents' kick parameter file (default configs/kick.yaml), "
+                             "e.g. one written by optimize kick")
     parser.add_argument("--match-config", type=Path, default=MATCH_CONFIG, metavar="FILE",
                         help="match settings (default configs/match.yaml)")
     add_common(parser)
@@ -39,11 +42,16 @@ def run(args: argparse.Namespace) -> int:
 
     defaults = load(MatchSpec, args.match_config)
     load(SimSpec, args.sim_config)
+    if args.params is not None:  # a bad file is reported before the simulation starts
+        from configs.kick_schema import KickSpec
+
+        load(KickSpec, args.params)
     preset_path("field", args.field or defaults.field)
     settings = MatchSettings(
         field=args.field or defaults.field, team_size=args.team_size or defaults.team_size,
         duration_s=args.duration or defaults.duration_s, seed=args.seed, gui=args.gui,
-        record=args.record, sim_config=args.sim_config, match_config=args.match_config)
+        record=args.record, sim_config=args.sim_config, match_config=args.match_config,
+        kick_params=args.params)
     check_record(settings.record)
     if settings.team_size > len(defaults.formation):
         raise CommandError(f"--team-size: at most {len(defaults.formation)} players per team "
