@@ -21,6 +21,15 @@ cma:
   population: 8            # candidates per generation, each asked whole and told whole
   trials_per_candidate: 2  # rollouts per candidate (different ball jitter and sensor noise)
 
+# A candidate's objective from a few noisy rollouts flatters the luckiest: the best sampled
+# candidates, the CMA-ES mean of the last generation and the hand-tuned parameters are run again
+# on the same `trials` rollouts (same seeds: same ball jitter and sensor noise for each), and the
+# best of them is the result (the hand-tuned one if none does better).
+selection:
+  candidates: 3
+  include_mean: true
+  trials: 8
+
 # One rollout is one full simulated kick (sim/kick_trial.py) from the robot's own noisy
 # perception: the ball at `ball_m` (robot frame) moved by up to `ball_jitter_m` in x and y, the
 # kicking foot fixed (the result's Table 1 is placed for this foot's inward direction), no walk

@@ -17,6 +17,12 @@ class CmaSpec(Strict):
     trials_per_candidate: int = Field(ge=1, description="rollouts per candidate")
 
 
+class SelectionSpec(Strict):
+    candidates: int = Field(ge=0, description="best sampled candidates run again")
+    include_mean: bool = Field(description="... and the last generation's CMA-ES mean")
+    trials: int = Field(ge=1, description="rollouts of each finalist, the same seeds for all")
+
+
 class RolloutSpec(Strict):
     ball_m: tuple[float, float] = Field(description="ball start, robot frame (m)")
     foot: Literal["left", "right"]
@@ -65,6 +71,7 @@ class ThroughputSpec(Strict):
 class OptimizeSpec(Strict):
     parameters: dict[str, tuple[float, float]] = Field(min_length=1)
     cma: CmaSpec
+    selection: SelectionSpec
     rollout: RolloutSpec
     defaults: DefaultsSpec
     retries: int = Field(ge=0, description="re-runs of a failed job before the run stops")

@@ -48,3 +48,20 @@ def world(spl_field, sim_spec):
     w = SimWorld(spl_field, sim_spec, load_body(), seed=0)
     yield w
     w.close()
+
+
+@pytest.fixture(scope="session")
+def ray_local():
+    """A real local Ray runtime on loopback with 2 CPUs, started here and stopped after; the
+    tests' own modules are pickled by value, so its workers need not import them."""
+    ray = pytest.importorskip("ray")
+    import logging
+    import sys
+
+    for name in ("test_parallel", "test_optimize"):
+        if name in sys.modules:
+            ray.cloudpickle.register_pickle_by_value(sys.modules[name])
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False,
+             logging_level=logging.WARNING, _node_ip_address="127.0.0.1")
+    yield ray
+    ray.shutdown()

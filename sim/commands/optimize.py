@@ -145,7 +145,9 @@ def run(args: argparse.Namespace) -> int:
     print(f"optimize kick: {s.objective} toward {s.direction_deg:g} deg "
           f"({optimisation.spec.rollout.foot} foot, ball at {optimisation.spec.rollout.ball_m}), "
           f"{optimisation.generations} generation(s) of {optimisation.per_generation} rollouts "
-          f"+ {optimisation.spec.defaults.baseline_trials} hand-tuned, on {execution.executor} "
+          f"+ {optimisation.spec.defaults.baseline_trials} hand-tuned + "
+          f"{optimisation.finalists} x {optimisation.spec.selection.trials} in the selection, "
+          f"on {execution.executor} "
           f"with {execution.workers} worker(s), seed {s.seed}")
     try:
         summary = optimisation.run(execution, checkpoint)
@@ -169,8 +171,12 @@ def print_summary(summary: dict) -> None:
     from sim.optimize.objective import UNITS
 
     print(f"objective ({UNITS[summary['objective']]}): hand-tuned "
-          f"{_fmt(summary['initial_objective'])}, best {_fmt(summary['best_objective'])} "
-          f"(generation {summary['best_generation']})")
+          f"{_fmt(summary['initial_objective'])}, best sampled "
+          f"{_fmt(summary['best_sampled_objective'])} (generation "
+          f"{summary['best_sampled_generation']})")
+    for finalist in summary["selection"] or []:
+        print(f"  run again: {finalist['source']:<28} {_fmt(finalist['objective'])}")
+    print(f"selected: {summary['best_source']}, objective {_fmt(summary['best_objective'])}")
     print(f"{'parameter':>16} {'hand-tuned':>11} {'optimised':>11}")
     for name, value in summary["initial_params"].items():
         best = (summary["best_params"] or {}).get(name)

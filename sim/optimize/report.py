@@ -22,8 +22,7 @@ def write_params(kick: KickSpec, path: Path, summary: dict) -> None:
               f"# The optimised Table 1 is {where} ({summary['foot']} foot); objective "
               f"({UNITS[summary['objective']]}):\n"
               f"# hand-tuned {summary['initial_objective']:.4g}, optimised "
-              f"{summary['best_objective']:.4g} (generation {summary['best_generation']}; "
-              f"0: no candidate did better).\n")
+              f"{summary['best_objective']:.4g} (selected: {summary['best_source']}).\n")
     path.write_text(header + yaml.safe_dump(kick.model_dump(mode="json"), sort_keys=False))
 
 

@@ -2,7 +2,9 @@
 
 The run (`Optimisation`) first runs the hand-tuned parameters (`baseline_trials` rollouts,
 generation 0: the initial objective, and the best until a candidate does better), then generations 1, 2, ... of `population` candidates x
-`trials_per_candidate` rollouts until the budget (CMA-ES rollouts) is spent. Rollout `i` of
+`trials_per_candidate` rollouts until the budget (CMA-ES rollouts) is spent, then a selection:
+the best sampled candidates, the last CMA-ES mean and the hand-tuned parameters run again on the
+same `selection.trials` rollouts each; the best of them is the result. Rollout `i` of
 generation `g` has the seed rollout_seed(seed, g, i), and CMA-ES's own sampler is reseeded from
 (seed, g) before each generation is asked, so the run depends only on its seed: not on the
 executor, the number of workers, or whether it was interrupted and resumed.
@@ -62,7 +64,8 @@ class State:
     generation: int = 0  # generations told
     baseline: dict | None = None
     history: list = field(default_factory=list)
-    best: dict | None = None
+    best: dict | None = None  # the best sampled candidate (the hand-tuned one at first)
+    selection: dict | None = None  # the finalists run again, and the one selected
     rollouts: int = 0
     rollout_wall_s: float = 0.0
 
@@ -112,8 +115,15 @@ class Optimisation:
         return self.state.budget // self.per_generation
 
     @property
+    def finalists(self) -> int:
+        """Parameter sets of the selection: best candidates, the mean, the hand-tuned one."""
+        sel = self.spec.selection
+        return sel.candidates + int(sel.include_mean) + 1
+
+    @property
     def total_rollouts(self) -> int:
-        return self.spec.defaults.baseline_trials + self.generations * self.per_generation
+        return (self.spec.defaults.baseline_trials + self.generations * self.per_generation
+                + self.finalists * self.spec.selection.trials)
 
     @property
     def initial_params(self) -> dict[str, float]:
@@ -133,8 +143,12 @@ class Optimisation:
                 save_checkpoint(s, checkpoint)
             while s.generation < self.generations:
                 self._run_generation(s.generation + 1, execution, bar)
+                s.selection = None  # a later generation needs a new selection
                 save_checkpoint(s, checkpoint)
                 self._show_best(bar)
+            if s.selection is None:
+                self._run_selection(execution, bar)
+                save_checkpoint(s, checkpoint)
         return self.summary(execution)
 
     def _evaluate(self, jobs: list[dict], execution: Execution, bar) -> list[dict]:
@@ -176,6 +190,44 @@ class Optimisation:
         s.generation = generation
         self._record(generation, candidates)
 
+    def _run_selection(self, execution: Execution, bar) -> None:
+        """Run the finalists again on common seeds (generation index generations + 1) and
+        select the best."""
+        s, sel = self.state, self.spec.selection
+        finalists = self._finalists()
+        generation = s.generation + 1
+        jobs = [self._job(place_table1(self.kick, self.inward, f["params"]), generation, t)
+                for f in finalists for t in range(sel.trials)]
+        results = self._evaluate(jobs, execution, bar)
+        for k, finalist in enumerate(finalists):
+            mine = results[k * sel.trials:(k + 1) * sel.trials]
+            finalist.update(candidate_stats(s.objective, mine, self.spec.objectives),
+                            rollouts=mine)
+        chosen = min(finalists, key=lambda f: f["objective"])  # ties: the earlier, hand-tuned
+        s.selection = {"finalists": finalists, "selected": chosen["source"]}
+
+    def _finalists(self) -> list[dict]:
+        """The hand-tuned parameters, the best distinct sampled candidates, the last mean."""
+        s, sel = self.state, self.spec.selection
+        finalists = [{"source": "hand-tuned", "params": self.initial_params}]
+        sampled = sorted(((c["objective"], h["generation"], i, c["params"])
+                          for h in s.history for i, c in enumerate(h["candidates"])),
+                         key=lambda item: item[:3])
+        for objective, generation, index, params in sampled[:sel.candidates]:
+            finalists.append({"source": f"generation {generation} candidate {index}",
+                              "sampled_objective": objective, "params": params})
+        if sel.include_mean and s.history:
+            finalists.append({"source": "CMA-ES mean", "params": s.history[-1]["mean_params"]})
+        return finalists
+
+    @property
+    def result(self) -> dict:
+        """The selected finalist (or, before a selection, the best sampled candidate)."""
+        s = self.state
+        if s.selection is None:
+            return s.best
+        return next(f for f in s.selection["finalists"] if f["source"] == s.selection["selected"])
+
     def _record(self, generation: int, candidates: list[dict]) -> None:
         s = self.state
         leader = min(candidates, key=lambda c: c["objective"])
@@ -193,16 +245,16 @@ class Optimisation:
             bar.set_postfix(best=f"{self.state.best['objective']:.3f}", refresh=True)
 
     def best_kick(self) -> KickSpec:
-        """The hand-tuned KickSpec with the best candidate's Table 1 placed for the direction
-        (the hand-tuned values themselves if no candidate did better)."""
-        params = self.state.best["params"] if self.state.best else self.initial_params
+        """The hand-tuned KickSpec with the result's Table 1 placed for the direction (the
+        hand-tuned values themselves if no candidate did better)."""
+        params = self.result["params"] if self.state.best else self.initial_params
         return KickSpec.model_validate(
             place_table1(self.kick, self.inward, params).model_dump(mode="json"))
 
     def summary(self, execution: Execution) -> dict:
         s = self.state
         base = s.baseline or {}
-        best = s.best or {}
+        best = (self.result or {}) if s.best else {}
         return {
             "objective": s.objective, "direction_deg": s.direction_deg,
             "inward_deg": self.inward, "foot": self.spec.rollout.foot,
@@ -211,14 +263,19 @@ class Optimisation:
             "trials_per_candidate": self.spec.cma.trials_per_candidate,
             "initial_objective": base.get("objective"),
             "best_objective": best.get("objective"),
-            "best_generation": best.get("generation"),
+            "best_source": best.get("source", "sampled"),
+            "best_sampled_objective": (s.best or {}).get("objective"),
+            "best_sampled_generation": (s.best or {}).get("generation"),
             "rollouts": s.rollouts,
             "rollouts_per_s": s.rollouts / s.rollout_wall_s if s.rollout_wall_s > 0 else None,
             "executor": execution.executor, "workers": execution.workers,
             "initial_params": self.initial_params, "best_params": best.get("params"),
             "initial_stats": {k: v for k, v in base.items() if k not in ("params", "rollouts")},
             "best_stats": {k: v for k, v in best.items()
-                           if k not in ("params", "x", "generation")},
+                           if k not in ("params", "x", "generation", "rollouts", "source")},
+            "selection": None if s.selection is None else [
+                {k: v for k, v in f.items() if k != "rollouts"}
+                for f in s.selection["finalists"]],
         }
 
 
