@@ -307,3 +307,24 @@ def test_real_kicks_optimise_and_the_result_loads_everywhere(tmp_path):
     assert {k: getattr(placed, k) for k in s["best_params"]} == pytest.approx(s["best_params"])
     kicked = cli("kick", "--ball", "0.15,-0.05", "--direction", "45", "--no-walk", "--params", out)
     assert kicked.returncode == 0, kicked.stderr
+
+
+def test_match_params_reach_every_agents_kick(tmp_path, kick):
+    from sim.match import MatchSettings, build
+    from sim.optimize.report import write_params
+
+    values = {"a": 0.1, "b": 0.06, "hP0": 0.05, "hP1": 0.05, "hP2": 0.03, "hP3": 0.04,
+              "duration_s": 0.3, "strike_shift_m": 0.01}
+    path = tmp_path / "kick.yaml"
+    write_params(place_table1(kick, 45.0, values), path,
+                 {"inward_deg": 45.0, "objective": "accuracy", "direction_deg": 45.0, "seed": 0,
+                  "budget": 8, "foot": "right", "initial_objective": 5.0, "best_objective": 4.0,
+                  "best_source": "test"})
+    simulation, _ = build(MatchSettings(field="spl", team_size=1, duration_s=0.1,
+                                        kick_params=path))
+    try:
+        for player in simulation.players:
+            used = player.agent.behaviors.behaviors["kick"].spec
+            assert table1_for_direction(used, 45.0).a == pytest.approx(0.1)
+    finally:
+        simulation.close()
