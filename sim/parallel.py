@@ -32,6 +32,10 @@ from tqdm import tqdm
 EXECUTORS = ("local", "ray")
 PROJECT_ROOT = Path(__file__).resolve().parents[1]
 PROJECT_PACKAGES = ("agent", "behaviors", "configs", "sim", "world_model")
+# Ray starts its workers at niceness 15 (to keep its own processes responsive): on a machine
+# shared with other work they then get a fraction of a core. The local runtime's workers run at
+# the pool's niceness instead (a cluster's are its administrator's choice: RAY_worker_niceness).
+LOCAL_RAY_WORKER_NICENESS = 0
 
 
 class JobFailed(RuntimeError):
@@ -147,7 +151,8 @@ def ray_runtime(address: str | None, workers: int):
     try:
         if address is None:
             ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False,
-                     logging_level=logging.WARNING, _node_ip_address="127.0.0.1")
+                     logging_level=logging.WARNING, _node_ip_address="127.0.0.1",
+                     _system_config={"worker_niceness": LOCAL_RAY_WORKER_NICENESS})
         else:  # the cluster's nodes run this checkout's code, shipped with the tasks
             ray.init(address=address, log_to_driver=False, logging_level=logging.WARNING,
                      runtime_env={"py_modules": [str(PROJECT_ROOT / p) for p in PROJECT_PACKAGES]})

@@ -62,6 +62,7 @@ def ray_local():
         if name in sys.modules:
             ray.cloudpickle.register_pickle_by_value(sys.modules[name])
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False,
-             logging_level=logging.WARNING, _node_ip_address="127.0.0.1")
+             logging_level=logging.WARNING, _node_ip_address="127.0.0.1",
+             _system_config={"worker_niceness": 0})  # as sim.parallel's own local runtime
     yield ray
     ray.shutdown()
