@@ -30,13 +30,13 @@ def add_options(parser: argparse.ArgumentParser) -> None:
                         help="stop after this much game time, seconds (default: the whole match)")
     parser.add_argument("--opponent", choices=("omni", "keyframe"), default=None,
                         help="the second team's kick (default from configs/match.yaml)")
-    parser.add_argument("--params", type=Path, metavar="FILE",
-                        help="omnidirectional kick parameter file for all players "
-                             "(default configs/kick.yaml)")
     parser.add_argument("--record", type=Path, metavar="FILE",
                         help="write a video (.mp4 or .gif) rendered headless")
     parser.add_argument("--sim-config", type=Path, default=SIM_CONFIG, metavar="FILE",
                         help="physics and sensor settings (default configs/sim.yaml)")
+    parser.add_argument("--params", type=Path, metavar="FILE",
+                        help="the agents' kick parameter file (default configs/kick.yaml), "
+                             "e.g. one written by optimize kick")
     parser.add_argument("--match-config", type=Path, default=MATCH_CONFIG, metavar="FILE",
                         help="match settings (default configs/match.yaml)")
     add_common(parser)
@@ -48,6 +48,10 @@ def run(args: argparse.Namespace) -> int:
 
     defaults = load(MatchSpec, args.match_config)
     load(SimSpec, args.sim_config)
+    if args.params is not None:  # a bad file is reported before the simulation starts
+        from configs.kick_schema import KickSpec
+
+        load(KickSpec, args.params)
     preset_path("field", args.field or defaults.field)
     settings = MatchSettings(
         field=args.field or defaults.field, team_size=args.team_size or defaults.team_size,
