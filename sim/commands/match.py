@@ -59,10 +59,6 @@ def run(args: argparse.Namespace) -> int:
         seed=args.seed, gui=args.gui,
         record=args.record, sim_config=args.sim_config, match_config=args.match_config,
         opponent=args.opponent, params=args.params)
-    if args.params is not None:
-        from configs.kick_schema import KickSpec
-
-        load(KickSpec, args.params)
     check_record(settings.record)
     if settings.team_size > len(defaults.formation):
         raise CommandError(f"--team-size: at most {len(defaults.formation)} players per team "
