@@ -46,6 +46,8 @@ def test_match_records_a_gif(tmp_path):
     (("kick", "--kicker", "keyframe", "--ball", "0.2,0", "--direction", "0", "--distance", "1"),
      "--distance: the keyframe kick has one power"),
     (("bench", "compare-kicks", "--directions", "0,x"), "--directions: expected"),
+    (("bench", "pass", "--kickers", "laser"), "--kickers: expected omni, keyframe or both"),
+    (("match", "--opponent", "robot"), "invalid choice: 'robot'"),
     (("match", "--params", "nofile.yaml", "--duration", "1"), "nofile.yaml: no such config file"),
     (("bench", "optimize-throughput", "--executor", "spark"), "invalid choice: 'spark'"),
 ])
