@@ -86,6 +86,7 @@ class SoccerDecision:
     _sub: object | None = field(default=None, repr=False)
     _sub_started: float = field(default=0.0, repr=False)
     _field_target: np.ndarray = field(default_factory=lambda: np.zeros(3), repr=False)
+    _has_target: bool = field(default=False, repr=False)
     _beam: tuple | None = field(default=None, repr=False)
     _beamed_in: str | None = field(default=None, repr=False)
     _say: str | None = field(default=None, repr=False)
@@ -139,6 +140,7 @@ class SoccerDecision:
 
     def _reset(self, behaviors: BehaviorManager) -> None:
         self._state, self._sub, self.intention = "play", None, "none"
+        self._has_target = False
         behaviors.request("stand")
 
     def _beam_to_formation(self, world: WorldModel, behaviors: BehaviorManager, mode: str) -> None:
@@ -173,8 +175,13 @@ class SoccerDecision:
     # --- positioning ------------------------------------------------------------------------
 
     def _walk_to(self, target: np.ndarray, behaviors: BehaviorManager) -> None:
-        """Walk to a field pose; the target may move every cycle without restarting the walk."""
-        self._field_target = np.asarray(target, float)
+        """Walk to a field pose; the target may move without restarting the walk, and is
+        updated only once it has moved `retarget_m` or turned `retarget_deg`."""
+        target = np.asarray(target, float)
+        moved = float(np.hypot(*(target[:2] - self._field_target[:2])))
+        turned = abs(math.degrees(math.remainder(target[2] - self._field_target[2], 2 * math.pi)))
+        if not self._has_target or moved > self.spec.retarget_m or turned > self.spec.retarget_deg:
+            self._field_target, self._has_target = target, True
         behaviors.request("walk_to_pose", x=0.0, y=0.0, theta=0.0,
                           pose_estimate=self._pose_from_field_target)
 

@@ -81,4 +81,7 @@ class SoccerSpec(Strict):
     approach: ApproachSpec
     kick: KickSettleSpec
     say_every_s: float = Field(gt=0, description="team talk period")
+    retarget_m: float = Field(ge=0, description="a place to walk to is updated only when it "
+                              "moved this far ...")
+    retarget_deg: float = Field(ge=0, description="... or turned this much")
     set_play_keep_away_m: float = Field(gt=0, description="in the opponents' set plays")

@@ -60,7 +60,8 @@ def test_a_killed_worker_is_retried_on_the_pool(tmp_path):
 
 @pytest.mark.parametrize("workers", [1, 2])
 def test_a_job_failing_every_time_is_reported(workers):
-    with pytest.raises(JobFailed, match=r"job 0 failed 3 time\(s\).*ValueError: job 0 is broken"):
+    # with 2 workers either job may be the first to run out of attempts
+    with pytest.raises(JobFailed, match=r"job ([01]) failed 3 time\(s\).*ValueError: job \1 is broken"):
         run_many(always_fails, [0, 1], workers, retries=2)
 
 
