@@ -51,8 +51,9 @@ kick:
   give_up_s: 30.0
 
 say_every_s: 0.2
-# Supporters and the goalkeeper follow the ball; their walk's command changed every cycle with
-# it, and the walk falls most after command changes (3 vs 3, 2 x 180 s, seed 0: 26 falls).
+# Supporters and the goalkeeper follow the ball; their places are updated in steps so that the
+# walk's command does not change every cycle (the walk falls most after command changes). In
+# the default match (seed 0) the falls stayed about the same: 26 before, 24 after.
 retarget_m: 0.4
 retarget_deg: 30.0
 set_play_keep_away_m: 1.0
