@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from agent.situation import Situation, segment_distance
+from behaviors.walk.footsteps import wrap_angle
 from configs.soccer_schema import BallPlaySpec
 
 PASS, SHOT, DRIBBLE = "pass", "shot", "dribble"
@@ -88,5 +89,5 @@ def choose(s: Situation, spec: BallPlaySpec) -> tuple[Option, list[Option]]:
 
 def kick_direction_deg(s: Situation, target) -> float:
     """The direction (deg) of the target from the ball, in the robot frame (from its heading)."""
-    angle = math.atan2(target[1] - s.ball[1], target[0] - s.ball[0]) - s.pose[2]
-    return math.degrees(math.atan2(math.sin(angle), math.cos(angle)))
+    return math.degrees(wrap_angle(math.atan2(target[1] - s.ball[1], target[0] - s.ball[0])
+                                   - s.pose[2]))

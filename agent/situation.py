@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from behaviors.walk.footsteps import wrap_angle
 from world_model.world_model import WorldModel
 
 
@@ -82,9 +83,7 @@ def situation_from(world: WorldModel, number: int) -> Situation:
 
 def bearing(from_pose: np.ndarray, to_xy) -> float:
     """Direction of `to_xy` seen from `from_pose`, relative to its heading (rad)."""
-    dx, dy = to_xy[0] - from_pose[0], to_xy[1] - from_pose[1]
-    return math.atan2(math.sin(math.atan2(dy, dx) - from_pose[2]),
-                      math.cos(math.atan2(dy, dx) - from_pose[2]))
+    return wrap_angle(math.atan2(to_xy[1] - from_pose[1], to_xy[0] - from_pose[0]) - from_pose[2])
 
 
 def segment_distance(point, a, b) -> float:

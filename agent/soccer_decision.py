@@ -18,7 +18,7 @@ so a fallen player gets up first.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
@@ -29,7 +29,7 @@ from agent.roles import (ACTIVE, GOALKEEPER, active_player, goalkeeper_target, r
                          supporter_index, supporter_target)
 from agent.situation import Situation, situation_from
 from behaviors.base import BehaviorManager
-from behaviors.walk.footsteps import relative
+from behaviors.walk.footsteps import relative, wrap_angle
 from configs.keyframe_schema import KeyframeKickSpec
 from configs.kick_schema import RepositionSpec
 from configs.soccer_schema import SoccerSpec
@@ -66,7 +66,7 @@ class KickRecord:
     kicked: bool | None = None
 
     def as_dict(self) -> dict:
-        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+        return asdict(self)
 
 
 @dataclass
@@ -179,7 +179,7 @@ class SoccerDecision:
         updated only once it has moved `retarget_m` or turned `retarget_deg`."""
         target = np.asarray(target, float)
         moved = float(np.hypot(*(target[:2] - self._field_target[:2])))
-        turned = abs(math.degrees(math.remainder(target[2] - self._field_target[2], 2 * math.pi)))
+        turned = abs(math.degrees(wrap_angle(target[2] - self._field_target[2])))
         if not self._has_target or moved > self.spec.retarget_m or turned > self.spec.retarget_deg:
             self._field_target, self._has_target = target, True
         behaviors.request("walk_to_pose", x=0.0, y=0.0, theta=0.0,

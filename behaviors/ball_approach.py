@@ -46,10 +46,7 @@ def aim_rad(alignment: KickAlignmentSpec, foot: str) -> float:
 def aligned_pose(alignment: KickAlignmentSpec, foot: str) -> np.ndarray:
     """The robot's pose in K when aligned to kick with `foot` (x, y m, theta rad): facing the
     aim, the ball at the spot ahead of the foot."""
-    aim = aim_rad(alignment, foot)
-    c, s = math.cos(aim), math.sin(aim)
-    spot = ball_spot(alignment, foot)
-    return np.array([-(c * spot[0] - s * spot[1]), -(s * spot[0] + c * spot[1]), aim])
+    return robot_in_kick_frame(ball_spot(alignment, foot), aim_rad(alignment, foot))
 
 
 def robot_in_kick_frame(ball_robot: np.ndarray, heading_rad: float) -> np.ndarray:

@@ -173,6 +173,7 @@ def _trace_row(world, robot) -> dict:
     (world, and in the left sole's frame),
     the torso's tilt and z axis, the CoM (world, m), the joint angles and their targets (rad)."""
     left, right = robot.link_pose("l_sole"), robot.link_pose("r_sole")
+    torso = robot.torso_pose().rotation
 
     def relative(a, b):
         m = np.eye(4)
@@ -184,9 +185,8 @@ def _trace_row(world, robot) -> dict:
             "ball_in_left_sole": left.to_local(world.ball_position()).tolist(),
             "right_in_left": relative(left, right), "left_in_right": relative(right, left),
             "tilt_deg": math.degrees(robot.torso_tilt()),
-            "torso_yaw_deg": math.degrees(math.atan2(robot.torso_pose().rotation[1, 0],
-                                                     robot.torso_pose().rotation[0, 0])),
-            "torso_z_axis": robot.torso_pose().rotation[:, 2].tolist(),
+            "torso_yaw_deg": math.degrees(math.atan2(torso[1, 0], torso[0, 0])),
+            "torso_z_axis": torso[:, 2].tolist(),
             "com": robot.centre_of_mass().tolist(),
             "joints": robot.joint_state()[0].tolist(), "targets": robot.joint_targets.tolist()}
 

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from behaviors.ball_approach import robot_in_kick_frame
 from configs.kick_schema import RepositionSpec
 
 FEET = ("right", "left")
@@ -48,10 +49,8 @@ class Reposition:
         `turn_rad` from the robot's heading now (`heading_rad`, in the same frame)."""
         if self.turn_rad == 0.0:
             return float(-self.ball_spot[0]), float(-self.ball_spot[1]), 0.0
-        theta = heading_rad + self.turn_rad
-        c, s = math.cos(theta), math.sin(theta)
-        x, y = self.ball_spot
-        return float(-(c * x - s * y)), float(-(s * x + c * y)), float(theta)
+        x, y, theta = robot_in_kick_frame(self.ball_spot, heading_rad + self.turn_rad)
+        return float(x), float(y), float(theta)
 
 
 def inward_deg(direction_deg: float, foot: str) -> float:
