@@ -18,9 +18,9 @@ import numpy as np
 
 from agent.kick_decision import KickDecision
 from behaviors.ball_approach import (aligned_pose, alignment_error, ball_seen_from,
-                                     choose_foot, robot_in_kick_frame, waypoint)
+                                     choose_foot, pose_from_waypoint, robot_in_kick_frame)
 from behaviors.base import BehaviorManager
-from behaviors.walk.footsteps import relative, wrap_angle
+from behaviors.walk.footsteps import wrap_angle
 from configs.keyframe_schema import KeyframeKickSpec
 from world_model.world_model import WorldModel
 
@@ -110,9 +110,7 @@ class KeyframeKickOnce(KickDecision):
                                              self.kick_foot, self.spec.approach.stop_within_fraction) is None:
             self._stopping = True  # aligned: no error left, the walk stops
             return 0.0, 0.0, 0.0
-        target = waypoint(self.spec.approach.orbit, robot_k, aligned_pose(a, self.kick_foot))
-        x, y, theta = relative(target, robot_k)
-        return float(x), float(y), float(theta)
+        return pose_from_waypoint(self.spec.approach.orbit, robot_k, aligned_pose(a, self.kick_foot))
 
     def _approaching(self, world: WorldModel, behaviors: BehaviorManager) -> None:
         if behaviors.current_name == "walk_to_pose" and behaviors.current.done():

@@ -7,10 +7,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from behaviors.ball_approach import robot_in_kick_frame, waypoint
+from behaviors.ball_approach import pose_from_waypoint, robot_in_kick_frame
 from behaviors.base import BehaviorManager
 from behaviors.kick.reposition import Reposition, plan_reposition
-from behaviors.walk.footsteps import relative, wrap_angle
+from behaviors.walk.footsteps import wrap_angle
 from configs.keyframe_schema import SteadySpec
 from configs.kick_schema import RepositionSpec
 from world_model.world_model import WorldModel
@@ -177,9 +177,7 @@ class KickOnce(KickDecision):
         turning walk's target (`behaviors.ball_approach.waypoint`); walk_to_pose walks to
         that frame's origin."""
         robot = robot_in_kick_frame(world.ball.position, self.turned_rad)
-        target = waypoint(self.reposition.orbit, robot, self._walk_target)
-        x, y, theta = relative(target, robot)
-        return float(x), float(y), float(theta)
+        return pose_from_waypoint(self.reposition.orbit, robot, self._walk_target)
 
     def _walking(self, world: WorldModel, behaviors: BehaviorManager) -> None:
         if behaviors.current_name == "walk_to_pose" and behaviors.current.done():

@@ -18,7 +18,7 @@ import math
 
 import numpy as np
 
-from behaviors.walk.footsteps import wrap_angle
+from behaviors.walk.footsteps import relative, wrap_angle
 from configs.keyframe_schema import KickAlignmentSpec, OrbitSpec
 
 FEET = ("right", "left")
@@ -80,6 +80,14 @@ def waypoint(spec: OrbitSpec, robot_k: np.ndarray, target_k: np.ndarray) -> np.n
     ahead = here + math.copysign(math.radians(spec.orbit_step_deg), gap)
     r = spec.orbit_radius_m
     return np.array([r * math.cos(ahead), r * math.sin(ahead), wrap_angle(ahead + math.pi)])
+
+
+def pose_from_waypoint(spec: OrbitSpec, robot_k: np.ndarray, target_k: np.ndarray
+                       ) -> tuple[float, float, float]:
+    """The robot's pose (x, y m, theta rad) in the frame of the waypoint toward `target_k`:
+    walk_to_pose, given this as its pose estimate, walks to that frame's origin."""
+    x, y, theta = relative(waypoint(spec, robot_k, target_k), robot_k)
+    return float(x), float(y), float(theta)
 
 
 def alignment_error(alignment: KickAlignmentSpec, ball_robot: np.ndarray, heading_rad: float,
