@@ -70,6 +70,6 @@ objectives:
 
 # bench optimize-throughput: the same real kick rollouts with each worker count.
 throughput:
-  rollouts: 8
+  rollouts: 16             # two generations: with 8 the last rollouts of uneven length leave a worker idle (ratio 1.3 to 1.9)
   workers: [1, 2]
   goal_ratio: 1.7          # rollouts/s with the most workers over those with one
