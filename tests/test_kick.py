@@ -307,3 +307,28 @@ def test_kick_postures_do_not_flip_between_neighbouring_curve_points(lean, spec)
             for t in np.linspace(0.0, 1.0, 81)]
     steps = np.degrees(np.abs(np.diff(np.array(path), axis=0))).max(axis=1)
     assert np.count_nonzero(steps > 5.0) <= 2, np.round(steps, 1)
+
+
+@pytest.mark.parametrize("ball_s, direction_deg", [((0.15, -0.10), 45.0), ((0.20, -0.05), 45.0),
+                                                  ((0.10, -0.10), 90.0)])
+def test_the_contact_precheck_drops_only_candidates_the_full_check_drops(lean, spec, monkeypatch,
+                                                                          ball_s, direction_deg):
+    """The planner drops a face and striking point whose contact pose fails before checking
+    its curves at every scale; the plan (or refusal) must be the one the full check gives."""
+    planner, posture, home = lean
+
+    def plan():
+        return planner.plan("left", posture.pelvis, home, posture.joints,
+                            np.array([*ball_s, BALL_RADIUS]), math.radians(direction_deg),
+                            table1_for(spec, direction_deg))
+
+    def summary(result):
+        if isinstance(result, Refusal):
+            return "refused"
+        t1 = result.table1
+        return (round(math.degrees(result.foot_orientation)), t1.strike_shift_m,
+                round(t1.a, 6), round(t1.b, 6), round(t1.duration_s, 6))
+
+    pruned = summary(plan())
+    monkeypatch.setattr(KickPlanner, "_check_contact", lambda self, *args: None)
+    assert pruned == summary(plan())

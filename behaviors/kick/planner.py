@@ -164,13 +164,18 @@ class KickPlanner:
         shifts = [table1.strike_shift_m] + [
             a for a in self.spec.planning.other_strike_shifts_m if a != table1.strike_shift_m]
         reasons = []
+        # The contact pose does not depend on the curve's length: a face and striking point
+        # that cannot meet the ball there are dropped at once, not checked at every scale.
+        contact_problems: dict[tuple[float, float], str | None] = {}
         for scale in self.spec.planning.run_scales:
             scaled = self._shortened(table1, scale)
             for fo in candidates:
                 for shift in shifts:
                     shifted = scaled.model_copy(update={"strike_shift_m": shift})
                     plan = self._plan_with(support, kick_sole, ball, direction, shifted, fo, start_yaw)
-                    problem = self._check_and_route(plan, pelvis, joints)
+                    if (fo, shift) not in contact_problems:
+                        contact_problems[fo, shift] = self._check_contact(plan, pelvis, joints)
+                    problem = contact_problems[fo, shift] or self._check_and_route(plan, pelvis, joints)
                     if problem is None:
                         problem = self._fit_to_joint_speeds(plan, joints)
                     if problem is None:
@@ -319,6 +324,17 @@ class KickPlanner:
 
     # --- checking -------------------------------------------------------------------------
 
+    def _check_contact(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray
+                       ) -> str | None:
+        """What is wrong with the kicking sole's pose at contact (the striking face on the
+        ball), solved from the pelvis given, or None: a quick test that no run scale can pass
+        when it fails (the contact pose is the same at every scale)."""
+        contact = plan.sole_on_kick_curve(plan.contact_fraction)
+        problem, _, _ = self._check_poses(plan, [contact], pelvis, joints, on_kick_curve=False,
+                                          max_tilts_deg=np.array([self.spec.planning.max_sole_tilt_deg]),
+                                          anchor=plan.strike_offset)
+        return None if problem is None else f"kick curve at contact: {problem.split(' ', 2)[2]}"
+
     def _check_and_route(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray
                          ) -> str | None:
         """Check the kick curve, then pick the first raise and return routes that pass; None
@@ -357,11 +373,13 @@ class KickPlanner:
 
     def _check_poses(self, plan: KickPlan, poses: list[np.ndarray], pelvis: np.ndarray,
                      joints: np.ndarray, on_kick_curve: bool, ball_ahead: bool = False,
-                     max_tilts_deg: np.ndarray | None = None
+                     max_tilts_deg: np.ndarray | None = None, anchor: np.ndarray | None = None
                      ) -> tuple[str | None, np.ndarray, float]:
         """(problem or None, the last pelvis, the least clearance) for kicking sole poses: each
         must be reachable with the sole tilted at most its limit (`max_tilts_deg`, one per
-        pose; by default the carry limit), and clear of the support foot."""
+        pose; by default the carry limit), and clear of the support foot. On the kick curve
+        the postures' pelvises are kept in the plan and the striking point is the IK's anchor
+        (as it is with `anchor`)."""
         p = self.spec.planning
         target = self.com_target(plan.support)
         if max_tilts_deg is None:
@@ -371,7 +389,7 @@ class KickPlanner:
             max_tilt = math.radians(float(max_tilts_deg[k]))
             posture = self.body.solve(plan.support, current, sole, joints, target,
                                       p.com_iterations, p.yaw_iterations,
-                                      anchor=plan.strike_offset if on_kick_curve else None)
+                                      anchor=plan.strike_offset if on_kick_curve else anchor)
             current = posture.pelvis
             if on_kick_curve:
                 plan.kick_pelvises.append(current)
