@@ -28,6 +28,15 @@ pass_drill:
   distances_m: [1.0, 2.0, 3.0]
   angles_deg: [-90, -60, -30, 0, 30, 60, 90]
   timeout_s: 40.0
+# bench match: seeded matches of the two teams, sides swapped every other seed.
+match_bench:
+  matches: 10
+  halves: 2
+  half_duration_s: 180.0
+  opponents: [omni, keyframe]
+# A match's summary reports its memory growth from this much simulated time on (the first
+# minute fills caches that fill once).
+memory_warm_up_s: 60.0
 record_fps: 15
 record_size: [640, 360]
 # The referee (sim/referee.py), after the RoboCup 3D Simulation League's server. Times are

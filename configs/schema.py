@@ -332,6 +332,17 @@ class PassDrillSpec(Strict):
     timeout_s: float = Field(gt=0)
 
 
+class MatchBenchSpec(Strict):
+    """`bench match` (sim/benchmarks/match.py)."""
+
+    matches: int = Field(ge=1, description="seeded matches, the omnidirectional team on the "
+                                           "left in even seeds and on the right in odd ones")
+    halves: int = Field(ge=1)
+    half_duration_s: float = Field(gt=0, description="game time per half (s)")
+    opponents: tuple[Literal["omni", "keyframe"], Literal["omni", "keyframe"]] = Field(
+        description="the team measured and the one it plays")
+
+
 class MatchSpec(Strict):
     """Default match settings (configs/match.yaml)."""
 
@@ -349,4 +360,7 @@ class MatchSpec(Strict):
     pass_watch_s: float = Field(gt=0, description="... within this long after the kick")
     rolling_mps: float = Field(gt=0, description="a kicked ball rolls faster than this")
     pass_drill: PassDrillSpec
+    match_bench: MatchBenchSpec
+    memory_warm_up_s: float = Field(ge=0, description="a match's memory growth is counted from "
+                                                      "this much simulated time on")
     referee: RefereeSpec

@@ -50,6 +50,7 @@ class MatchSettings:
     quiet: bool = False
     opponent: str | None = None  # the second team's kicker; configs/match.yaml's if None
     params: Path | None = None  # the omnidirectional kick's parameter file
+    kickers: tuple[str, str] | None = None  # both teams' kickers (left, right); overrides opponent
 
 
 def load_agent_config(sim: SimSpec) -> AgentConfig:
@@ -59,6 +60,8 @@ def load_agent_config(sim: SimSpec) -> AgentConfig:
 
 def team_kickers(settings: MatchSettings, spec: MatchSpec) -> tuple[str, str]:
     """The kickers of the team on the left and of the one on the right (--opponent)."""
+    if settings.kickers is not None:
+        return settings.kickers
     return spec.kickers[0], settings.opponent or spec.kickers[1]
 
 
@@ -114,6 +117,7 @@ def play(settings: MatchSettings, progress=print) -> dict:
     next_report = match_spec.progress_every_s
     judge = PlayJudge(match_spec.pass_success_m, match_spec.pass_watch_s, match_spec.rolling_mps)
     printed = 0
+    memory = MemoryTrace(match_spec.memory_warm_up_s)
     wall_start = time.perf_counter()
     try:
         referee = simulation.referee
@@ -121,6 +125,7 @@ def play(settings: MatchSettings, progress=print) -> dict:
                                         or referee.game_time_s < settings.duration_s - 1e-9):
             simulation.step()
             judge.update(simulation)
+            memory.sample(simulation.world.time_s)
             if recorder is not None:
                 recorder.maybe_capture()
             if not settings.quiet:
@@ -136,7 +141,50 @@ def play(settings: MatchSettings, progress=print) -> dict:
         if recorder is not None:
             recorder.close()
         simulation.close()
-    return _result(simulation, settings, wall_s, recorder, judge, team_kickers(settings, match_spec))
+    result = _result(simulation, settings, wall_s, recorder, judge, team_kickers(settings, match_spec))
+    result["summary"]["memory"] = memory.summary()
+    return result
+
+
+class MemoryTrace:
+    """This process's resident memory (MB) through a match, sampled every `every_s` of
+    simulated time: the growth is counted from the first sample after `warm_up_s`, when the
+    caches that fill once (the kick plans' first solves, the renderer) are filled."""
+
+    def __init__(self, warm_up_s: float, every_s: float = 10.0) -> None:
+        self.warm_up_s, self.every_s = warm_up_s, every_s
+        self.samples: list[tuple[float, float]] = []
+        self._next_s = 0.0
+
+    def sample(self, time_s: float) -> None:
+        if time_s + 1e-9 >= self._next_s:
+            self.samples.append((round(time_s, 3), round(resident_mb(), 2)))
+            self._next_s += self.every_s
+
+    def summary(self) -> dict:
+        if not self.samples:
+            return {}
+        settled = [mb for t, mb in self.samples if t >= self.warm_up_s] or [self.samples[-1][1]]
+        return {"start_mb": self.samples[0][1], "after_warm_up_mb": settled[0],
+                "end_mb": self.samples[-1][1], "peak_mb": max(mb for _, mb in self.samples),
+                "warm_up_s": self.warm_up_s, "growth_after_warm_up_mb": round(max(settled) - settled[0], 2),
+                "samples": self.samples}
+
+
+def resident_mb() -> float:
+    """This process's resident set size (MB): /proc on Linux, else the peak from getrusage."""
+    try:
+        with open("/proc/self/statm") as statm:
+            pages = int(statm.read().split()[1])
+        import os
+
+        return pages * os.sysconf("SC_PAGE_SIZE") / 2**20
+    except (OSError, ValueError, IndexError):
+        import resource
+        import sys
+
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+        return peak / 2**20 if sys.platform == "darwin" else peak / 2**10
 
 
 def _progress_line(simulation: Simulation, wall_s: float) -> str:

@@ -23,7 +23,7 @@ def test_short_match_writes_its_summary(tmp_path):
     assert "final score 0-0" in result.stdout
     summary = json.loads(out.read_text())["summary"]
     for key in ("duration_s", "rtf", "falls", "score", "max_torso_tilt_deg", "errors", "goals",
-                "passes_attempted", "passes_completed", "shots", "kickers"):
+                "passes_attempted", "passes_completed", "shots", "kickers", "memory"):
         assert key in summary
     assert summary["game_time_s"] == pytest.approx(1.0)  # the clock waits in BeforeKickOff
     assert summary["falls"] == 0 and summary["team_size"] == 2
