@@ -2,7 +2,10 @@
 1, 2 or 3 m away at -90 to 90 degrees (30 degree steps) from the passer's heading and only
 talks. The passer's decision layer (`agent.soccer_decision`) chooses what to do with the ball
 and plays it; success = the ball, once rolling, passes within `pass_success_m` of the receiver
-(ground truth). Settings: configs/match.yaml `pass_drill`, `pass_success_m`. Omnidirectional and keyframe passers on the same trials.
+(ground truth). A kick that is refused or given up without touching the ball leaves the
+decision layer to play the ball again within the trial's timeout; the first kick played is
+judged. Settings: configs/match.yaml `pass_drill`, `pass_success_m`. Omnidirectional and
+keyframe passers on the same trials.
 """
 from __future__ import annotations
 
@@ -73,22 +76,32 @@ def run_pass_trial(trial: PassTrial) -> dict:
     judge = PlayJudge(match_spec.pass_success_m, match_spec.pass_watch_s, match_spec.rolling_mps)
     robot = simulation.players[0].robot
     contact = simulation.world.watch_contact(simulation.world.ball_id, robot.id)
-    while simulation.world.time_s < drill.timeout_s:
+    while simulation.world.time_s < drill.timeout_s and not _trial_over(passer, judge):
         simulation.step()
         judge.update(simulation)
-        if judge.passes and all(w.judged for w in judge.passes) or (
-                passer.kicks and passer.kicks[0].kind != "pass" and passer.kicks[0].finished_s):
-            break
-    first = passer.kicks[0] if passer.kicks else None
+    played = [k for k in passer.kicks if k.kicked]
+    first = played[0] if played else (passer.kicks[0] if passer.kicks else None)
     completed = bool(judge.completed)
     result = {"kicker": trial.kicker, "distance_m": trial.distance_m, "angle_deg": trial.angle_deg,
               "seed": trial.seed, "decision": first.kind if first else None,
               "reason": first.reason if first else None,
               "passed": bool(judge.attempted), "completed": completed,
-              "nearest_m": round(judge.passes[0].nearest_m, 3) if judge.passes else None,
+              "attempts": len(passer.kicks),
+              "nearest_m": (round(judge.attempted[0].nearest_m, 3) if judge.attempted else None),
               "time_to_kick_s": contact.first_time_s, "fell": simulation.players[0].falls > 0}
     simulation.close()
     return result
+
+
+def _trial_over(passer, judge) -> bool:
+    """The first kick played is over: a pass once judged, anything else once finished. A kick
+    refused (not played) leaves the ball where it was, and the decision layer plays it again."""
+    played = [k for k in passer.kicks if k.kicked]
+    if not played:
+        return False
+    if played[0].kind != "pass":
+        return True
+    return all(w.judged for w in judge.passes if w.record is played[0])
 
 
 def run_job(job: dict) -> dict:
