@@ -27,6 +27,12 @@ class Table1(Strict):
         default=0.0, description="not in the paper: how far the striking point is from the centre "
                                  "of its face, toward the toes on a side face, toward the inner "
                                  "side (the big toe) on the front face")
+    sole_swing_deg: float = Field(
+        default=0.0, ge=0.0, le=60.0,
+        description="not in the paper: how much the sole turns over the kick curve about the "
+                    "horizontal axis square to the kick (deg), flat at contact, the striking "
+                    "face's top leading before it: the ankle then turns less than the hip and "
+                    "knee, and the foot can be faster within the joints' speed limits")
 
 
 class Table1Override(Strict):
@@ -43,6 +49,7 @@ class Table1Override(Strict):
     hP3: float | None = Field(default=None, ge=0)
     duration_s: float | None = Field(default=None, gt=0)
     strike_shift_m: float | None = None
+    sole_swing_deg: float | None = Field(default=None, ge=0.0, le=60.0)
 
 
 class Phases(Strict):
@@ -122,6 +129,7 @@ class PowerPoint(Strict):
     duration_s: float = Field(gt=0)
     a: float = Field(gt=0)
     b: float = Field(ge=0)
+    sole_swing_deg: float = Field(default=0.0, ge=0.0, le=60.0, description="Table 1's, set")
 
 
 class BallSpot(Strict):

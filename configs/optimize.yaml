@@ -15,6 +15,7 @@ parameters:
   hP3: [0.02, 0.08]
   duration_s: [0.10, 0.50]
   strike_shift_m: [-0.04, 0.04]
+  sole_swing_deg: [0.0, 45.0]   # ours: the sole turns over the kick curve, flat at contact
 
 cma:
   sigma0: 0.2              # initial step size, in normalised coordinates (a fifth of each range)

@@ -8,7 +8,8 @@ from pydantic import Field, field_validator, model_validator
 from configs.schema import Strict
 
 # The Table 1 values CMA-ES may search (footOrientation is chosen by the planner).
-SEARCHABLE = ("a", "b", "hP0", "hP1", "hP2", "hP3", "duration_s", "strike_shift_m")
+SEARCHABLE = ("a", "b", "hP0", "hP1", "hP2", "hP3", "duration_s", "strike_shift_m",
+              "sole_swing_deg")
 
 
 class CmaSpec(Strict):

@@ -9,7 +9,8 @@ import pytest
 
 from behaviors.kick.body import KickBody, rot_z, transform, yaw_of
 from behaviors.kick.phases import ORDER, Phase, inverse_time_law, next_phase, time_law
-from behaviors.kick.planner import KickPlanner, Refusal, kick_curve, polygon_distance, strike_point
+from behaviors.kick.planner import (KickPlanner, Refusal, kick_curve, polygon_distance, strike_point,
+                                    swing_rotation)
 from behaviors.kick.power import table1_for, table1_for_direction, table1_for_distance
 from configs import CONFIG_DIR, ConfigError, load
 from configs.kick_schema import KickSpec
@@ -332,3 +333,49 @@ def test_the_contact_precheck_drops_only_candidates_the_full_check_drops(lean, s
     pruned = summary(plan())
     monkeypatch.setattr(KickPlanner, "_check_contact", lambda self, *args: None)
     assert pruned == summary(plan())
+
+
+@pytest.mark.parametrize("direction_deg", [0.0, 45.0, -90.0, 150.0])
+def test_the_sole_swing_keeps_the_striking_face_pointing_at_the_target(direction_deg):
+    d = math.radians(direction_deg)
+    normal = np.array([math.cos(d), math.sin(d), 0.0])
+    for angle in (-0.5, 0.2, 0.6):
+        swung = swing_rotation(d, angle) @ normal
+        assert math.atan2(swung[1], swung[0]) == pytest.approx(d)
+        assert swung[2] == pytest.approx(-math.sin(angle))  # the face's top leads: it looks down
+    front = swing_rotation(0.0, 0.3) @ np.array([1.0, 0.0, 0.0])
+    assert front[2] < 0  # a front kick swings toes down before contact
+
+
+def _contact_speed(plan, spec):
+    """Speed (m/s) of the striking point at contact, through the time law."""
+    s = np.linspace(0.0, 1.0, 4001)
+    t = np.array([time_law(spec.time_law, float(u)) for u in s])
+    k = int(np.argmin(np.abs(t - plan.contact_fraction)))
+    step = np.linalg.norm(plan.kick_curve(t[k + 1]) - plan.kick_curve(t[k - 1]))
+    return step / (2 * (s[1] - s[0]) * plan.table1.duration_s)
+
+
+def test_the_sole_swing_lets_the_foot_strike_faster_within_the_joint_speed_limits(lean, spec):
+    """Flat, the ankle must turn as fast as hip and knee together and binds first; swung, the
+    Kick phase planned as fast as the joints allow strikes at least a quarter faster. The sole
+    is flat at contact, turned by the swing elsewhere, and the Raise and Return phases join
+    the kick curve's orientation without a jump."""
+    planner, posture, home = lean
+    speeds = {}
+    for swing in (0.0, 30.0):
+        t1 = table1_for(spec, 0.0).model_copy(update={"duration_s": 0.1, "sole_swing_deg": swing})
+        plan = planner.plan("left", posture.pelvis, home, posture.joints,
+                            np.array([0.15, -0.06, BALL_RADIUS]), 0.0, t1)
+        assert not isinstance(plan, Refusal), plan.reason
+        speeds[swing] = _contact_speed(plan, spec)
+    assert speeds[30.0] > 1.25 * speeds[0.0], speeds
+    contact = plan.sole_on_kick_curve(plan.contact_fraction)
+    assert np.allclose(contact[:3, 2], [0.0, 0.0, 1.0])  # flat
+    start = plan.sole_on_kick_curve(0.0)
+    tilt = math.degrees(math.acos(start[2, 2]))
+    assert tilt == pytest.approx(30.0 * plan.contact_fraction, abs=1e-6)
+    assert np.allclose(plan.sole_on_raise_curve(1.0)[:3, :3], start[:3, :3], atol=1e-9)
+    assert np.allclose(plan.sole_on_return_curve(0.0)[:3, :3],
+                       plan.sole_on_kick_curve(1.0)[:3, :3], atol=1e-9)
+    assert np.allclose(plan.sole_on_raise_curve(0.0)[:3, 2], [0.0, 0.0, 1.0])

@@ -58,16 +58,25 @@ class KickPlan:
     def kick(self) -> str:
         return other(self.support)
 
+    def swing_rad(self, t: float) -> float:
+        """The sole's swing at kick curve parameter t (rad): Table 1's sole_swing_deg spread
+        over the curve, none at contact, forward before it and back after it."""
+        return math.radians(self.table1.sole_swing_deg) * (self.contact_fraction - t)
+
     def sole_on_raise_curve(self, t: float) -> np.ndarray:
         """Kicking sole pose (4x4, S) at parameter t of the Raise phase: the foot turns toward
-        its kicking yaw only once it is off the ground."""
-        yaw = self.start_yaw + wrap(self.foot_yaw - self.start_yaw) * turning(t)
-        return transform(rot_z(yaw), self.raise_curve(t))
+        its kicking yaw (and swing) only once it is off the ground."""
+        share = turning(t)
+        yaw = self.start_yaw + wrap(self.foot_yaw - self.start_yaw) * share
+        return transform(swing_rotation(self.direction, self.swing_rad(0.0) * share) @ rot_z(yaw),
+                         self.raise_curve(t))
 
     def sole_on_return_curve(self, t: float) -> np.ndarray:
         """Kicking sole pose (4x4, S) at parameter t of the Return phase."""
-        yaw = self.foot_yaw + wrap(self.start_yaw - self.foot_yaw) * turning(t)
-        return transform(rot_z(yaw), self.return_curve(t))
+        share = turning(t)
+        yaw = self.foot_yaw + wrap(self.start_yaw - self.foot_yaw) * share
+        return transform(swing_rotation(self.direction, self.swing_rad(1.0) * (1.0 - share))
+                         @ rot_z(yaw), self.return_curve(t))
 
     def kick_warm_start(self, t: float) -> np.ndarray:
         """The pelvis (4x4, S) to solve the Kick posture at curve parameter t from: the checked
@@ -80,9 +89,10 @@ class KickPlan:
         return blend_poses(self.kick_pelvises[k], self.kick_pelvises[k + 1], u)
 
     def sole_on_kick_curve(self, t: float) -> np.ndarray:
-        """Kicking sole pose (4x4, S) with the striking point at kick_curve(t)."""
+        """Kicking sole pose (4x4, S) with the striking point at kick_curve(t), swung by
+        swing_rad(t)."""
         strike = self.kick_curve(t)
-        rotation = rot_z(self.foot_yaw)
+        rotation = swing_rotation(self.direction, self.swing_rad(t)) @ rot_z(self.foot_yaw)
         return transform(rotation, strike - rotation @ self.strike_offset)
 
 
@@ -91,6 +101,16 @@ def turning(t: float) -> float:
     fifth (the foot near the ground), smooth in between."""
     s = min(max((t - 0.2) / 0.6, 0.0), 1.0)
     return s * s * (3.0 - 2.0 * s)
+
+
+def swing_rotation(direction: float, angle: float) -> np.ndarray:
+    """Rotation (3x3, S) by `angle` (rad) about the horizontal axis square to the kick
+    `direction` (rad), positive turning the top of the striking face toward the target (for a
+    front kick: toes down). A face whose normal points along the direction keeps that
+    normal's horizontal part, and so the kick's direction, whatever the angle."""
+    axis = np.array([-math.sin(direction), math.cos(direction), 0.0])
+    k = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    return np.eye(3) + math.sin(angle) * k + (1.0 - math.cos(angle)) * (k @ k)
 
 
 def wrap(angle: float) -> float:

@@ -8,6 +8,7 @@ distance asked.
 * Power: a requested rolling distance picks the forward kick's duration and curve lengths a
   and b by linear interpolation in the calibration table (`power`, measured by
   `run_agent.py bench kick-power`); another direction's values are scaled by the same ratios.
+  The table's sole swing (a faster foot within the joints' speed limits) is set as it is.
 """
 from __future__ import annotations
 
@@ -15,17 +16,19 @@ import numpy as np
 
 from configs.kick_schema import KickSpec, PowerPoint, Table1
 
-NUMERIC = ("a", "b", "hP0", "hP1", "hP2", "hP3", "duration_s", "strike_shift_m")
-POWER_KEYS = ("duration_s", "a", "b")
+NUMERIC = ("a", "b", "hP0", "hP1", "hP2", "hP3", "duration_s", "strike_shift_m", "sole_swing_deg")
+POWER_KEYS = ("duration_s", "a", "b")  # scaled by the forward kick's ratios
+POWER_SET_KEYS = ("sole_swing_deg",)  # set
 
 
 def table1_for_distance(table1: Table1, power: list[PowerPoint], distance_m: float) -> Table1:
-    """`table1` with duration_s, a and b set for `distance_m` (clamped to the table's range)."""
+    """`table1` with duration_s, a, b and the sole swing set for `distance_m` (clamped to the
+    table's range)."""
     if not np.isfinite(distance_m) or distance_m <= 0:
         raise ValueError(f"a kick distance must be a positive number of metres, got {distance_m!r}")
     distances = [p.distance_m for p in power]
     values = {key: float(np.interp(distance_m, distances, [getattr(p, key) for p in power]))
-              for key in POWER_KEYS}
+              for key in POWER_KEYS + POWER_SET_KEYS}
     return table1.model_copy(update=values)
 
 
@@ -51,6 +54,7 @@ def table1_for(spec: KickSpec, inward_deg: float, distance_m: float | None = Non
     if distance_m is None:
         return table1
     forward = table1_for_distance(spec.table1, spec.power, distance_m)
-    return table1.model_copy(update={
-        key: getattr(table1, key) * getattr(forward, key) / getattr(spec.table1, key)
-        for key in POWER_KEYS if getattr(spec.table1, key) > 0})
+    update = {key: getattr(table1, key) * getattr(forward, key) / getattr(spec.table1, key)
+              for key in POWER_KEYS if getattr(spec.table1, key) > 0}
+    update.update({key: getattr(forward, key) for key in POWER_SET_KEYS})
+    return table1.model_copy(update=update)
