@@ -15,6 +15,11 @@ table1:
   duration_s: 0.25
   foot_orientation_deg: auto
   strike_shift_m: 0.0   # ours: where on its face the foot strikes (see planning.other_strike_shifts_m)
+  # Ours: the sole turns by this much over the kick curve, flat at contact (kick_schema.Table1).
+  # A forward kick optimised for distance swings 25 deg (`optimize kick --objective distance`);
+  # the entries below hold it at 0 from 45 deg on (with 33 deg at +45 and +90, three kicks of
+  # four were refused and the fourth went 60 deg off).
+  sole_swing_deg: 0.0
 
 # Table 1 for other directions (the paper tuned its parameters by hand for each test). The
 # direction is measured from the kicking foot's forward axis toward the support foot (+90: the
@@ -24,8 +29,8 @@ table1:
 # body has a short curve, because the NAO's leg reaches only about 6 cm outward of its stance,
 # and strikes with the front part of the inner side, which keeps the ankle nearer the hip.
 table1_by_direction:
-  - {inward_deg: 45, strike_shift_m: 0.0}
-  - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.14, strike_shift_m: 0.035}
+  - {inward_deg: 45, strike_shift_m: 0.0, sole_swing_deg: 0.0}
+  - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.14, strike_shift_m: 0.035, sole_swing_deg: 0.0}
 
 curve: cubic            # linear | quadratic | cubic (quadratic uses hP0, hP1 and hP3)
 time_law: smoothstep    # how the curve parameter runs in time during the Kick phase
