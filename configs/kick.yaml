@@ -119,14 +119,19 @@ planning:
 # Kick power: a requested distance picks the Kick phase's duration and the curve lengths by
 # linear interpolation in this table (fitted by `run_agent.py bench kick-power --calibrate`,
 # seed 0, 5 kicks per duration, from position #2 toward 0 deg, refitted after the Raise phase
-# was anchored on the striking point). Below about 0.26 s the distance no longer grows (the
-# planner lengthens the Kick phase to the joints' speed limits): the farthest forward kick is
-# about 1.7 m (0.22 s), and a request for 2 m gets it.
+# was anchored on the striking point). Below about 0.26 s the distance no longer grows with a
+# flat sole (the planner lengthens the Kick phase to the joints' speed limits): 1.7 m at most
+# (0.22 s), which a request for 2 m gets; farther kicks swing the sole (last entry).
 power:
   - {distance_m: 0.5, duration_s: 0.628, a: 0.08, b: 0.05}
   - {distance_m: 1.0, duration_s: 0.397, a: 0.08, b: 0.05}
   - {distance_m: 1.5, duration_s: 0.307, a: 0.08, b: 0.05}
   - {distance_m: 2.0, duration_s: 0.22, a: 0.08, b: 0.05}
+  # Farther: the forward kick optimised for distance (`optimize kick --objective distance
+  # --budget 384 --seed 0`; `bench kick` #2 forward, 10 trials: 2.84 m, mean rest point
+  # -0.5 deg off, no fall). It swings the sole by 36 deg and strikes lower; that change to
+  # Table 1 fades out toward 45 deg.
+  - {distance_m: 2.8, duration_s: 0.144, a: 0.064, b: 0.06, hP0: 0.036, hP1: 0.025, hP2: 0.037, hP3: 0.07, strike_shift_m: -0.002, sole_swing_deg: 36.0}
 
 # Not in the paper: a kick refused from here for where the ball lies (outside the single-support
 # workspace for the direction asked: `behaviors/kick/reposition.py`) is done after a short walk

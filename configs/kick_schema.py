@@ -129,7 +129,14 @@ class PowerPoint(Strict):
     duration_s: float = Field(gt=0)
     a: float = Field(gt=0)
     b: float = Field(ge=0)
-    sole_swing_deg: float = Field(default=0.0, ge=0.0, le=60.0, description="Table 1's, set")
+    # Optional: Table 1 values this power sets for the forward kick (None: table1's); their
+    # change fades out toward the first table1_by_direction entry (behaviors/kick/power.py).
+    hP0: float | None = Field(default=None, ge=0)
+    hP1: float | None = Field(default=None, ge=0)
+    hP2: float | None = Field(default=None, ge=0)
+    hP3: float | None = Field(default=None, ge=0)
+    strike_shift_m: float | None = None
+    sole_swing_deg: float | None = Field(default=None, ge=0.0, le=60.0)
 
 
 class BallSpot(Strict):

@@ -123,6 +123,30 @@ def test_kick_power_interpolates_the_calibration(spec):
             table1_for_distance(spec.table1, spec.power, bad)
 
 
+def test_a_power_entry_changes_the_forward_table1_and_the_change_fades_toward_45_deg(spec):
+    """The farthest entry sets heights and a sole swing for the forward kick; at 22.5 deg a
+    kick takes half that change, from 45 deg on (either side) none: across the body the kick
+    keeps its own Table 1."""
+    far = spec.power[-1]
+    assert far.sole_swing_deg and far.sole_swing_deg > 0
+    top = far.distance_m
+    forward = table1_for(spec, 0.0, top)
+    assert forward.sole_swing_deg == pytest.approx(far.sole_swing_deg)
+    assert forward.hP1 == pytest.approx(far.hP1)
+    half = table1_for(spec, 22.5, top)
+    own = table1_for(spec, 22.5)
+    assert half.sole_swing_deg == pytest.approx(own.sole_swing_deg + 0.5 * far.sole_swing_deg)
+    assert half.hP1 == pytest.approx(own.hP1 + 0.5 * (far.hP1 - spec.table1.hP1))
+    flat_top = spec.power[-2].distance_m
+    for inward in (45.0, -45.0, 90.0):
+        kick = table1_for(spec, inward, top)
+        assert kick.sole_swing_deg == 0.0
+        assert kick.hP1 == pytest.approx(table1_for(spec, inward).hP1)
+        assert kick.duration_s == pytest.approx(table1_for(spec, inward, flat_top).duration_s)
+    # requests at or below the flat-sole entries do not swing
+    assert table1_for(spec, 0.0, spec.power[-2].distance_m).sole_swing_deg == 0.0
+
+
 def test_polygon_distance():
     square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
     assert polygon_distance(square + [2.0, 0.0], square) == pytest.approx(1.0)

@@ -8,7 +8,10 @@ distance asked.
 * Power: a requested rolling distance picks the forward kick's duration and curve lengths a
   and b by linear interpolation in the calibration table (`power`, measured by
   `run_agent.py bench kick-power`); another direction's values are scaled by the same ratios.
-  The table's sole swing (a faster foot within the joints' speed limits) is set as it is.
+  An entry may also set Table 1 values of the forward kick (heights, striking point, sole
+  swing: a kick optimised for distance). Such entries count with a weight that falls from 1 at
+  0 deg to 0 at the first `table1_by_direction` entry: a kick across the body takes its power
+  from the other entries (the flat-sole calibration) and keeps its own Table 1.
 """
 from __future__ import annotations
 
@@ -18,7 +21,7 @@ from configs.kick_schema import KickSpec, PowerPoint, Table1
 
 NUMERIC = ("a", "b", "hP0", "hP1", "hP2", "hP3", "duration_s", "strike_shift_m", "sole_swing_deg")
 POWER_KEYS = ("duration_s", "a", "b")  # scaled by the forward kick's ratios
-POWER_SET_KEYS = ("sole_swing_deg",)  # set
+POWER_SET_KEYS = ("hP0", "hP1", "hP2", "hP3", "strike_shift_m", "sole_swing_deg")  # changed
 
 
 def table1_for_distance(table1: Table1, power: list[PowerPoint], distance_m: float) -> Table1:
@@ -27,7 +30,12 @@ def table1_for_distance(table1: Table1, power: list[PowerPoint], distance_m: flo
     if not np.isfinite(distance_m) or distance_m <= 0:
         raise ValueError(f"a kick distance must be a positive number of metres, got {distance_m!r}")
     distances = [p.distance_m for p in power]
-    values = {key: float(np.interp(distance_m, distances, [getattr(p, key) for p in power]))
+
+    def at(point: PowerPoint, key: str) -> float:
+        value = getattr(point, key)
+        return getattr(table1, key) if value is None else value
+
+    values = {key: float(np.interp(distance_m, distances, [at(p, key) for p in power]))
               for key in POWER_KEYS + POWER_SET_KEYS}
     return table1.model_copy(update=values)
 
@@ -53,8 +61,32 @@ def table1_for(spec: KickSpec, inward_deg: float, distance_m: float | None = Non
     table1 = table1_for_direction(spec, inward_deg)
     if distance_m is None:
         return table1
-    forward = table1_for_distance(spec.table1, spec.power, distance_m)
-    update = {key: getattr(table1, key) * getattr(forward, key) / getattr(spec.table1, key)
+    forward = _blended_forward(spec, inward_deg, distance_m)
+    update = {key: getattr(table1, key) * forward[key] / getattr(spec.table1, key)
               for key in POWER_KEYS if getattr(spec.table1, key) > 0}
-    update.update({key: getattr(forward, key) for key in POWER_SET_KEYS})
+    update.update({key: getattr(table1, key) + forward[key] - getattr(spec.table1, key)
+                   for key in POWER_SET_KEYS})
     return table1.model_copy(update=update)
+
+
+def _blended_forward(spec: KickSpec, inward_deg: float, distance_m: float) -> dict[str, float]:
+    """The forward kick's power values for `distance_m` as a kick `inward_deg` takes them: the
+    whole table's, weighted by forward_weight, and those of the entries that change no other
+    Table 1 value (the flat-sole calibration), weighted by the rest."""
+    whole = table1_for_distance(spec.table1, spec.power, distance_m)
+    flat_entries = [p for p in spec.power if all(getattr(p, k) is None for k in POWER_SET_KEYS)]
+    flat = (table1_for_distance(spec.table1, flat_entries, distance_m)
+            if len(flat_entries) >= 1 else whole)
+    weight = forward_weight(spec, inward_deg)
+    return {key: weight * getattr(whole, key) + (1.0 - weight) * getattr(flat, key)
+            for key in POWER_KEYS + POWER_SET_KEYS}
+
+
+def forward_weight(spec: KickSpec, inward_deg: float) -> float:
+    """How much of the power table's change to the forward kick's Table 1 a kick `inward_deg`
+    takes: 1 at 0 deg, falling linearly to 0 at the nearest direction entry's angle (either
+    side: outward kicks strike with the outer side)."""
+    angles = [abs(o.inward_deg) for o in spec.table1_by_direction if o.inward_deg != 0]
+    if not angles:
+        return 1.0
+    return float(np.clip(1.0 - abs(inward_deg) / min(angles), 0.0, 1.0))
