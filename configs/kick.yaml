@@ -145,10 +145,13 @@ reposition:
   ball_spots:
     - {inward_deg: 0, x: 0.16, y: -0.06}
     - {inward_deg: 45, x: 0.19, y: 0.015}   # the front face: the inner side (x 0.15, y -0.04) kicked 0.3 to 0.9 m, 7 to 69 deg off
-    # From 46 deg the inner side. Between 45 and 90 the spots of the two faces do not overlap:
+    # From 55 deg the inner side. Between 45 and 90 the spots of the two faces do not overlap:
     # interpolated from one to the other (as before these entries) the spot at 60 deg lay
     # outside both areas and the kick was refused after every walk (bench pass, +-60 deg).
-    - {inward_deg: 46, x: 0.155, y: -0.03}
+    # The change of face is kept away from 45 deg, where the heading's drift during the walk
+    # would make a kick asked at 45 deg flip between the two spots.
+    - {inward_deg: 52.5, x: 0.19, y: 0.02}
+    - {inward_deg: 55, x: 0.155, y: -0.03}
     - {inward_deg: 60, x: 0.16, y: -0.02}
     - {inward_deg: 75, x: 0.165, y: 0.02}
     - {inward_deg: 90, x: 0.15, y: 0.03}

@@ -88,7 +88,7 @@ def test_unknown_walk_settings_are_a_config_error(tmp_path):
         load(KickSpec, path)
 
 
-@pytest.mark.parametrize("inward_deg", [0, 22.5, 45, 46, 52.5, 60, 67.5, 75, 82.5, 90])
+@pytest.mark.parametrize("inward_deg", [0, 22.5, 45, 48.5, 52.5, 55, 60, 67.5, 75, 82.5, 90])
 def test_the_planner_kicks_from_each_ball_spot(spec, stand_angles, inward_deg):
     """Each spot, and the interpolation between them, is inside the single-support workspace
     of the right foot from the standing posture, as the kick sees it."""
