@@ -223,6 +223,14 @@ class SimSpec(Strict):
     sensors: SensorNoiseSpec
     say_max_chars: int = Field(ge=1)
     fallen_tilt_deg: float = Field(gt=0, lt=180, description="the referee counts a fall past it")
+    upright_tilt_deg: float = Field(gt=0, lt=180, description="... and the next one only once "
+                                                              "the torso was back within this")
+
+    @model_validator(mode="after")
+    def _upright_below_fallen(self) -> "SimSpec":
+        if self.upright_tilt_deg >= self.fallen_tilt_deg:
+            raise ValueError("upright_tilt_deg must be below fallen_tilt_deg")
+        return self
 
 
 # --- behaviors ---------------------------------------------------------------------------------

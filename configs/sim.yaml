@@ -59,5 +59,9 @@ sensors:
     max_distance_m: 40.0
 
 say_max_chars: 20
-# The referee (and every benchmark) counts a fall when the torso tilts past this angle.
+# The referee (and every benchmark) counts a fall when the torso tilts past this angle, and
+# the next fall only after the torso was back within upright_tilt_deg: a robot lying against
+# another or a post, its tilt going back and forth across 50 deg, was counted 140 times in
+# 8 s in a 30-minute match.
 fallen_tilt_deg: 50.0
+upright_tilt_deg: 30.0

@@ -7,6 +7,7 @@ agent is logged and that player's last joint targets are held; the game goes on.
 from __future__ import annotations
 
 import logging
+import math
 import time
 from dataclasses import dataclass, field
 from typing import Protocol
@@ -186,11 +187,12 @@ class Simulation:
         for player in self.players:
             tilt = player.robot.torso_tilt()
             player.max_tilt_rad = max(player.max_tilt_rad, tilt)
-            fallen = player.robot.is_fallen()
-            if fallen and not player.fallen:
+            if not player.fallen and player.robot.is_fallen():
                 player.falls += 1
+                player.fallen = True
                 self.log_event("fall", f"{player.team} {player.number} fell")
-            player.fallen = fallen
+            elif player.fallen and tilt < math.radians(self.sim.upright_tilt_deg):
+                player.fallen = False  # up again: the next fall counts
 
     def run(self, duration_s: float, on_cycle=None) -> None:
         cycles = int(round(duration_s / self.sim.physics.cycle_s))

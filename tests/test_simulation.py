@@ -83,3 +83,25 @@ def test_a_failing_agent_is_logged_and_the_game_goes_on(simulation, stand_angles
         simulation.step()
     assert faulty.errors == 1 and len(good.perceptions) == 5 and len(bad.perceptions) == 5
     assert any(e.kind == "error" for e in simulation.events)
+
+
+def test_a_fall_is_counted_once_until_the_robot_is_up_again(sim_spec):
+    """A robot whose tilt goes back and forth across fallen_tilt_deg (lying against a post)
+    falls once; it falls again only after its torso was back within upright_tilt_deg."""
+    import math
+    from types import SimpleNamespace
+
+    from sim.simulation import Simulation
+
+    tilt = {"deg": 0.0}
+    robot = SimpleNamespace(torso_tilt=lambda: math.radians(tilt["deg"]),
+                            is_fallen=lambda: tilt["deg"] > sim_spec.fallen_tilt_deg)
+    player = SimpleNamespace(robot=robot, falls=0, fallen=False, max_tilt_rad=0.0, team="blue",
+                             number=1)
+    events = []
+    simulation = SimpleNamespace(players=[player], sim=sim_spec,
+                                 log_event=lambda kind, text: events.append(kind))
+    for deg in (10, 55, 45, 55, 48, 60, 35, 52, 20, 55):
+        tilt["deg"] = deg
+        Simulation._watch_falls(simulation)
+    assert player.falls == 2 and events == ["fall", "fall"]
