@@ -120,13 +120,13 @@ planning:
 # linear interpolation in this table (fitted by `run_agent.py bench kick-power --calibrate`,
 # seed 0, 5 kicks per duration, from position #2 toward 0 deg, refitted after the Raise phase
 # was anchored on the striking point). Below about 0.26 s the distance no longer grows with a
-# flat sole (the planner lengthens the Kick phase to the joints' speed limits): 1.7 m at most
-# (0.22 s), which a request for 2 m gets; farther kicks swing the sole (last entry).
+# flat sole (the planner lengthens the Kick phase to the joints' speed limits): 1.65 m at
+# most (0.22 s); farther kicks swing the sole (last entry), up to 45 deg from straight ahead.
 power:
   - {distance_m: 0.5, duration_s: 0.628, a: 0.08, b: 0.05}
   - {distance_m: 1.0, duration_s: 0.397, a: 0.08, b: 0.05}
   - {distance_m: 1.5, duration_s: 0.307, a: 0.08, b: 0.05}
-  - {distance_m: 2.0, duration_s: 0.22, a: 0.08, b: 0.05}
+  - {distance_m: 1.65, duration_s: 0.22, a: 0.08, b: 0.05}   # measured 1.62 m (was labelled 2.0)
   # Farther: the forward kick optimised for distance (`optimize kick --objective distance
   # --budget 384 --seed 0`; `bench kick` #2 forward, 10 trials: 2.84 m, mean rest point
   # -0.5 deg off, no fall). It swings the sole by 36 deg and strikes lower; that change to

@@ -33,7 +33,7 @@ ball_play:
   dribble_utility: 0.2            # below a 3 m sideways pass (0.25): passes are preferred
   dribble_distance_m: 0.8
   kick_power_margin: 1.1
-  max_kick_distance_m: 2.0
+  max_kick_distance_m: 2.8        # the power table's farthest (configs/kick.yaml)
 
 approach:
   stop_distance_m: 0.17
