@@ -72,10 +72,12 @@ def test_table1_by_direction_is_interpolated_and_held_beyond_the_last_entry(spec
     assert halfway.a == pytest.approx(expected)
     # Values an entry leaves out are table1's.
     assert table1_for_direction(spec, 45.0).hP0 == pytest.approx(spec.table1.hP0 if by[45.0].hP0 is None else by[45.0].hP0)
-    # Power scales a direction's values by the forward kick's ratios.
-    far = table1_for(spec, 90.0, spec.power[-1].distance_m)
+    # Power scales a direction's values by the forward kick's ratios (across the body, those
+    # of the flat-sole entries: the last one swings the sole).
+    flat_top = spec.power[-2]
+    far = table1_for(spec, 90.0, flat_top.distance_m)
     assert far.duration_s == pytest.approx(
-        lateral.duration_s * spec.power[-1].duration_s / spec.table1.duration_s)
+        lateral.duration_s * flat_top.duration_s / spec.table1.duration_s)
 
 
 def test_table1_by_direction_must_be_sorted_and_leave_0_to_table1(tmp_path, spec):
