@@ -121,6 +121,10 @@ class KickOnce(KickDecision):
             return
         if self.walks and not self._steady(world, self.reposition.steady):
             return  # after a walk the body sways for a while: kick from a still stance
+        long_walk = self._long_kick_walk(world)
+        if long_walk is not None:
+            self._start_walk(long_walk, world, behaviors)
+            return
         arguments = {"direction_deg": self._direction_now(), "foot": self._kick_foot or self.foot}
         if self.distance_m is not None:
             arguments["distance_m"] = self.distance_m
@@ -148,6 +152,21 @@ class KickOnce(KickDecision):
             return
         if self.first_refusal is None:
             self.first_refusal = refused
+        self._start_walk(walk, world, behaviors)
+
+    def _long_kick_walk(self, world: WorldModel) -> Reposition | None:
+        """Before the first request of a kick farther than the flat-sole kick reaches, a walk to
+        the kicking foot's ball spot: the far kick (a swung sole) was optimised from there."""
+        long = self.reposition.long_kick if self.reposition is not None else None
+        if (long is None or not self.reposition.enabled or self.walks or self.distance_m is None
+                or self.distance_m <= long.beyond_m or not world.ball.known
+                or world.ball.speed > self.reposition.max_ball_speed_mps
+                or abs(self._direction_now()) > long.within_deg):
+            return None
+        return plan_reposition(self.reposition, world.ball.position, self._direction_now(),
+                               self._kick_foot or self.foot)
+
+    def _start_walk(self, walk: Reposition, world: WorldModel, behaviors: BehaviorManager) -> None:
         self.walks.append(walk)
         self._kick_foot = walk.foot
         # The walk is steered by the ball estimate (vision), not by odometry, which drifts

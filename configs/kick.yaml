@@ -183,3 +183,10 @@ reposition:
     hysteresis: 5.0             # once there, the walk stops: the ball estimate sways with the
                                 # pelvis while stepping, and restarts kept the robot stepping
   attempts: 2
+  # A kick asked farther than the flat-sole kick goes (the power table) swings the sole; that
+  # kick was optimised with the ball at #2 (ahead of the kicking foot), and from a ball 0.2 m
+  # ahead between the feet it rolled 1.5 m, not 2.9 m (bench pass, 3 m straight ahead): such
+  # kicks walk to their ball spot first. Beyond 30 deg the swing is mostly faded (power).
+  long_kick:
+    beyond_m: 1.65
+    within_deg: 30.0

@@ -148,6 +148,14 @@ class BallSpot(Strict):
     y: float
 
 
+class LongKickSpec(Strict):
+    """A kick asked farther than `beyond_m`, within `within_deg` of straight ahead, first walks
+    to its ball spot."""
+
+    beyond_m: float = Field(gt=0, description="the flat-sole kick's farthest (m)")
+    within_deg: float = Field(ge=0, le=90, description="where the far kick applies")
+
+
 class RepositionSpec(Strict):
     """Not in the paper: a short walk before a kick that cannot be done from here."""
 
@@ -165,6 +173,8 @@ class RepositionSpec(Strict):
         default_factory=dict, description="walk_to_pose settings (configs/walk.yaml) that this "
                                           "walk replaces: a kick needs centimetres")
     attempts: int = Field(ge=1, description="walks before the kick gives up")
+    long_kick: LongKickSpec | None = Field(default=None, description="far kicks walk to their "
+                                           "ball spot first (None: never)")
 
     @property
     def position_tolerance_m(self) -> float | None:

@@ -132,3 +132,26 @@ def test_a_kick_behind_the_robot_turns_and_kicks():
     assert result["reposition"]["walks"] >= 1
     assert result["kicked"] and not result["fell"]
     assert abs(result["error_deg"]) < 10.0
+
+
+def test_a_far_kick_walks_to_its_ball_spot_first(spec):
+    """A kick asked beyond the flat-sole kick's reach, near straight ahead, walks to the ball
+    spot before its first request; a nearer one, or one far to a side, kicks from where it is."""
+    from types import SimpleNamespace
+
+    from agent.kick_decision import KickOnce
+
+    world = SimpleNamespace(ball=SimpleNamespace(known=True, position=np.array([0.20, 0.0, 0.042]),
+                                                 speed=0.0))
+    long = spec.reposition.long_kick
+
+    def walk(distance_m, direction_deg):
+        decision = KickOnce(direction_deg, distance_m, "auto", 0.4, 0.02, reposition=spec.reposition)
+        return decision._long_kick_walk(world)
+
+    far = walk(long.beyond_m + 0.5, 0.0)
+    assert far is not None and far.turn_rad == 0.0
+    assert np.allclose(far.ball_spot, ball_spot(spec.reposition, 0.0, far.foot))
+    assert walk(long.beyond_m - 0.2, 0.0) is None
+    assert walk(long.beyond_m + 0.5, long.within_deg + 10.0) is None
+    assert walk(None, 0.0) is None
