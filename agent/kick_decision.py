@@ -123,6 +123,7 @@ class KickOnce(KickDecision):
             return  # after a walk the body sways for a while: kick from a still stance
         long_walk = self._long_kick_walk(world)
         if long_walk is not None:
+            self.kick_time_s = world.time_s  # the kick was decided: its walk counts in its time
             self._start_walk(long_walk, world, behaviors)
             return
         arguments = {"direction_deg": self._direction_now(), "foot": self._kick_foot or self.foot}

@@ -88,8 +88,10 @@ def run(args: argparse.Namespace) -> int:
     else:
         walk = result["reposition"]
         if walk["walks"]:
-            print(f"  refused from where it stood ({walk['first_refusal'][:120]}...): walked "
-                  f"{walk['walk_m']:.3f} m in {walk['walk_s']:.1f} s ({walk['walks']} walk(s)) first")
+            why = (f"refused from where it stood ({walk['first_refusal'][:120]}...)"
+                   if walk["first_refusal"] else "a far kick, from its ball spot")
+            print(f"  {why}: walked {walk['walk_m']:.3f} m in {walk['walk_s']:.1f} s "
+                  f"({walk['walks']} walk(s)) first")
         print(f"  foot {result['foot']} (footOrientation {result['foot_orientation_deg']} deg), "
               f"contact {result['contact_time_s']:.2f} s after the command")
     print(f"  ball rests at ({result['ball_rest_m'][0]:.3f}, {result['ball_rest_m'][1]:.3f}) m: "
