@@ -8,6 +8,8 @@ returns a summary with ground-truth measurements (score, passes, falls, real-tim
 from __future__ import annotations
 
 import math
+import os
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -148,8 +150,8 @@ def play(settings: MatchSettings, progress=print) -> dict:
 
 class MemoryTrace:
     """This process's resident memory (MB) through a match, sampled every `every_s` of
-    simulated time: the growth is counted from the first sample after `warm_up_s`, when the
-    caches that fill once (the kick plans' first solves, the renderer) are filled."""
+    simulated time: the growth is counted from the first sample after `warm_up_s`, once what
+    fills only at the start (imports, the first plans and solves) is there."""
 
     def __init__(self, warm_up_s: float, every_s: float = 10.0) -> None:
         self.warm_up_s, self.every_s = warm_up_s, every_s
@@ -176,12 +178,9 @@ def resident_mb() -> float:
     try:
         with open("/proc/self/statm") as statm:
             pages = int(statm.read().split()[1])
-        import os
-
         return pages * os.sysconf("SC_PAGE_SIZE") / 2**20
     except (OSError, ValueError, IndexError):
-        import resource
-        import sys
+        import resource  # Unix only
 
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
         return peak / 2**20 if sys.platform == "darwin" else peak / 2**10

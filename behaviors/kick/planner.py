@@ -353,7 +353,7 @@ class KickPlanner:
         problem, _, _ = self._check_poses(plan, [contact], pelvis, joints, on_kick_curve=False,
                                           max_tilts_deg=np.array([self.spec.planning.max_sole_tilt_deg]),
                                           anchor=plan.strike_offset)
-        return None if problem is None else f"kick curve at contact: {problem.split(' ', 2)[2]}"
+        return None if problem is None else f"kick curve at contact: {problem.removeprefix('point 0 ')}"
 
     def _check_and_route(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray
                          ) -> str | None:

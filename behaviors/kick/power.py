@@ -25,8 +25,8 @@ POWER_SET_KEYS = ("hP0", "hP1", "hP2", "hP3", "strike_shift_m", "sole_swing_deg"
 
 
 def table1_for_distance(table1: Table1, power: list[PowerPoint], distance_m: float) -> Table1:
-    """`table1` with duration_s, a, b and the sole swing set for `distance_m` (clamped to the
-    table's range)."""
+    """`table1` with the power table's values (duration_s, a, b, and those of POWER_SET_KEYS an
+    entry gives) for `distance_m`, clamped to the table's range."""
     if not np.isfinite(distance_m) or distance_m <= 0:
         raise ValueError(f"a kick distance must be a positive number of metres, got {distance_m!r}")
     distances = [p.distance_m for p in power]
@@ -75,8 +75,7 @@ def _blended_forward(spec: KickSpec, inward_deg: float, distance_m: float) -> di
     Table 1 value (the flat-sole calibration), weighted by the rest."""
     whole = table1_for_distance(spec.table1, spec.power, distance_m)
     flat_entries = [p for p in spec.power if all(getattr(p, k) is None for k in POWER_SET_KEYS)]
-    flat = (table1_for_distance(spec.table1, flat_entries, distance_m)
-            if len(flat_entries) >= 1 else whole)
+    flat = table1_for_distance(spec.table1, flat_entries, distance_m) if flat_entries else whole
     weight = forward_weight(spec, inward_deg)
     return {key: weight * getattr(whole, key) + (1.0 - weight) * getattr(flat, key)
             for key in POWER_KEYS + POWER_SET_KEYS}
