@@ -38,6 +38,7 @@ import numpy as np
 import pinocchio as pin
 
 from behaviors.motion.robot_model import RobotModel
+from world_model.orientation import nearest_rotation
 
 FRAMES = {"camera": "CameraTop_frame", "pelvis": "pelvis", "left_sole": "l_sole",
           "right_sole": "r_sole"}
@@ -329,7 +330,7 @@ class BodyFrame:
             if sin_angle > 1e-12:
                 angle = math.atan2(sin_angle, up[2]) * self.tilt_gain
                 predicted = pin.exp3(axis / sin_angle * angle) @ predicted
-        self._fused = pin.Quaternion(predicted).normalized().matrix()  # stay a rotation
+        self._fused = nearest_rotation(predicted)
         return self._fused
 
     def _fused_motion(self, previous: BodyState, current: BodyState, gyro: np.ndarray,

@@ -12,6 +12,16 @@ import pinocchio as pin
 from configs.schema import OrientationFilterSpec
 
 
+def nearest_rotation(matrix: np.ndarray) -> np.ndarray:
+    """The rotation matrix nearest to a 3x3 `matrix` (Frobenius norm): removes the drift that
+    repeated products of rotations accumulate. (Not ``pin.Quaternion(matrix)``: Pinocchio 4.1's
+    quaternion built from a matrix leaks 80 bytes each time, 0.5 MB a minute per agent.)"""
+    u, _, vt = np.linalg.svd(matrix)
+    if np.linalg.det(u @ vt) < 0.0:
+        u[:, -1] = -u[:, -1]
+    return u @ vt
+
+
 class OrientationFilter:
     """Estimate of the torso rotation in a gravity-aligned frame (z up), as a rotation matrix."""
 
@@ -35,7 +45,7 @@ class OrientationFilter:
         deviation = abs(np.linalg.norm(accelerometer_mps2) - self.GRAVITY_MPS2)
         if deviation < self.spec.max_accelerometer_deviation_mps2:
             self._align_to(accelerometer_mps2, self.spec.accelerometer_gain)
-        self.rotation = pin.Quaternion(self.rotation).normalized().matrix()  # stay a rotation
+        self.rotation = nearest_rotation(self.rotation)
 
     def _align_to(self, accelerometer_mps2: np.ndarray, gain: float) -> None:
         """Rotate the estimate by `gain` of the angle between the estimated and measured up."""
