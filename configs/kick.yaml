@@ -115,6 +115,10 @@ planning:
   com_offset_m: [0.0, -0.01]    # where the CoM is kept: from the support sole's centre (y mirrored for the right foot)
   com_iterations: 4
   yaw_iterations: 6
+  # A checked pose whose ankle misses by more than this after one pass is out of reach: the
+  # pelvis then moves by millimetres per iteration, and solving it five times more (the IK's
+  # nearest solution is its slowest case, ~70 ms) took half the planner's time.
+  give_up_miss_m: 0.03
 
 # Kick power: a requested distance picks the Kick phase's duration and the curve lengths by
 # linear interpolation in this table (fitted by `run_agent.py bench kick-power --calibrate`,

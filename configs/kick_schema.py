@@ -115,6 +115,7 @@ class PlanningSpec(Strict):
     com_offset_m: tuple[float, float] = Field(description="CoM target from the support sole centre (m), y to the left for the left foot, mirrored for the right")
     com_iterations: int = Field(ge=1)
     yaw_iterations: int = Field(ge=1)
+    give_up_miss_m: float = Field(gt=0, description="a checked pose missed by more (m) after one solver pass is out of reach")
 
 
 class FootBlock(Strict):

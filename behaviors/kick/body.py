@@ -119,14 +119,19 @@ class KickBody:
 
     def solve(self, support: str, pelvis: np.ndarray, kick_sole: np.ndarray,
               base_joints: np.ndarray, com_target: np.ndarray | None, com_iterations: int = 3,
-              yaw_iterations: int = 3, anchor: np.ndarray | None = None) -> Posture:
+              yaw_iterations: int = 3, anchor: np.ndarray | None = None,
+              give_up_miss_m: float | None = None) -> Posture:
         """Joint angles for the kicking sole at `kick_sole` (in S) with the pelvis near `pelvis`
         (in S; its yaw and, when `com_target` is given, its x, y are adjusted as the module
         docstring says). Arms and head keep `base_joints`.
 
         With `anchor` (a point of the kicking sole frame, m) it is that point, not the sole's
         origin, that is put where `kick_sole` puts it: if the IK must tilt the sole, the sole
-        is shifted so that the anchor (the striking point) still follows its path."""
+        is shifted so that the anchor (the striking point) still follows its path.
+
+        With `give_up_miss_m`, a kicking ankle that misses its target by more than that (m)
+        after an iteration ends the iterations: the pelvis moves by millimetres from one to
+        the next, and a checker only needs to know that the pose is out of reach."""
         kick = other(support)
         pelvis = pelvis.copy()
         support_ankle = self.sole_to_ankle()
@@ -140,6 +145,8 @@ class KickBody:
                 joints[leg_indices(side)] = getattr(legs, side).angles
             residual = getattr(legs, support).yaw_error_rad
             com_xy = self.com_xy(joints, pelvis)
+            if give_up_miss_m is not None and getattr(legs, kick).position_error_m > give_up_miss_m:
+                break
             com_error = (np.asarray(com_target) - com_xy if com_target is not None
                          else np.zeros(2))
             if abs(residual) < YAW_TOLERANCE_RAD and np.linalg.norm(com_error) < COM_TOLERANCE_M:

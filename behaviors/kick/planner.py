@@ -12,6 +12,7 @@ turned to yaw = direction - footOrientation, and footOrientation picks which fac
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -239,24 +240,25 @@ class KickPlanner:
         first_sole = curve(0.0) - rotation @ strike
         last_sole = curve(1.0) - rotation @ strike
         home = kick_sole[:3, 3]
-        raise_curve = self._carry_routes(home, first_sole, ball, kick_side, support)[0]
+        raise_curve = next(self._carry_routes(home, first_sole, ball, kick_side, support))
         above_home = home + [0, 0, self.spec.phases.lift_height_m]
-        return_curve = self._carry_routes(last_sole, above_home, ball, kick_side, support,
-                                          forward_first=False)[0]
+        return_curve = next(self._carry_routes(last_sole, above_home, ball, kick_side, support,
+                                               forward_first=False))
         return KickPlan(support, fo, foot_yaw, start_yaw, strike, curve, raise_curve,
                         return_curve, contact, np.asarray(ball, float), direction, table1)
 
     def _carry_routes(self, start: np.ndarray, end: np.ndarray, ball: np.ndarray,
                       kick_side: str, support: str, forward_first: bool = True
-                      ) -> list[CompositePath]:
+                      ) -> Iterator[CompositePath]:
         """Candidate paths through the air from `start` to `end` (sole positions, S), best
         guess first: diagonal, along x then sideways, sideways then along x; each low, then
-        high enough to pass over the support foot's toe, then over the ball."""
+        high enough to pass over the support foot's toe, then over the ball. (Built as they
+        are asked for: most plans need only the first.)"""
         lift = self.spec.phases.lift_height_m
         heights = [lift, self._toe_height(support), self._carry_height(start, end, ball, kick_side)]
         heights = sorted({h for h in heights if h > 0.0})
         orders = [None, forward_first, not forward_first]
-        return [self._carry_path(start, end, h, order) for h in heights for order in orders]
+        return (self._carry_path(start, end, h, order) for h in heights for order in orders)
 
     def _carry_path(self, start: np.ndarray, end: np.ndarray, carry: float,
                     forward_first: bool | None) -> CompositePath:
@@ -409,7 +411,8 @@ class KickPlanner:
             max_tilt = math.radians(float(max_tilts_deg[k]))
             posture = self.body.solve(plan.support, current, sole, joints, target,
                                       p.com_iterations, p.yaw_iterations,
-                                      anchor=plan.strike_offset if on_kick_curve else anchor)
+                                      anchor=plan.strike_offset if on_kick_curve else anchor,
+                                      give_up_miss_m=p.give_up_miss_m)
             current = posture.pelvis
             if on_kick_curve:
                 plan.kick_pelvises.append(current)

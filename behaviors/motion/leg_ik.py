@@ -901,13 +901,18 @@ def _ankle_trace(c: Sequence[float], x: float, y: float) -> float:
 def _ascend(c, x, y, box, iterations=200):
     """Coordinate ascent of trace(C Ry(x) Rx(y)) within box (xlo, xhi, ylo, yhi)."""
     xlo, xhi, ylo, yhi = box
+    c0, _, c2, c3, c4, c5, c6, c7, c8 = c
     for _ in range(iterations):
         sx, cx = sin(x), cos(x)
-        y_new = _best_on_interval(c[4] + c[6] * sx + c[8] * cx, c[3] * sx + c[5] * cx - c[7],
-                                  ylo, yhi)
+        a, b = c4 + c6 * sx + c8 * cx, c3 * sx + c5 * cx - c7
+        y_new = atan2(b, a)  # _best_on_interval's first answer, inlined: the hot path
+        if not ylo <= y_new <= yhi:
+            y_new = _best_on_interval(a, b, ylo, yhi)
         sy, cy = sin(y_new), cos(y_new)
-        x_new = _best_on_interval(c[0] + c[5] * sy + c[8] * cy, -c[2] + c[3] * sy + c[6] * cy,
-                                  xlo, xhi)
+        a, b = c0 + c5 * sy + c8 * cy, -c2 + c3 * sy + c6 * cy
+        x_new = atan2(b, a)
+        if not xlo <= x_new <= xhi:
+            x_new = _best_on_interval(a, b, xlo, xhi)
         done = abs(x_new - x) < 1e-13 and abs(y_new - y) < 1e-13
         x, y = x_new, y_new
         if done:
@@ -931,10 +936,15 @@ def _best_ankle_angles(c: Sequence[float], start: tuple[float, float], box) -> t
 
 
 def _rotation_product_transposed(t: Sequence[float], f: Sequence[float]) -> tuple[float, ...]:
-    """R_t^T F (9 floats) for pose12 t and rotation f (9 floats)."""
-    rt = (t[0], t[1], t[2], t[4], t[5], t[6], t[8], t[9], t[10])
-    return tuple(sum(rt[3 * k + i] * f[3 * k + j] for k in range(3))
-                 for i in range(3) for j in range(3))
+    """R_t^T F (9 floats) for pose12 t and rotation f (9 floats). Written out: on the hot path."""
+    t00, t01, t02, _, t10, t11, t12, _, t20, t21, t22, _ = t
+    f00, f01, f02, f10, f11, f12, f20, f21, f22 = f
+    return (t00 * f00 + t10 * f10 + t20 * f20, t00 * f01 + t10 * f11 + t20 * f21,
+            t00 * f02 + t10 * f12 + t20 * f22,
+            t01 * f00 + t11 * f10 + t21 * f20, t01 * f01 + t11 * f11 + t21 * f21,
+            t01 * f02 + t11 * f12 + t21 * f22,
+            t02 * f00 + t12 * f10 + t22 * f20, t02 * f01 + t12 * f11 + t22 * f21,
+            t02 * f02 + t12 * f12 + t22 * f22)
 
 
 def _normal_alignment_matrix(t: Sequence[float], f: Sequence[float]) -> tuple[float, ...]:
