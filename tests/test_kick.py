@@ -188,6 +188,24 @@ def test_anchor_keeps_the_striking_point_on_its_path_when_the_sole_tilts(lean, b
     assert (reached @ np.append(offset, 1))[:3] == pytest.approx((far_out @ np.append(offset, 1))[:3], abs=1e-3)
 
 
+def test_giving_up_on_a_far_pose_ends_the_iterations_and_changes_no_reachable_posture(
+        lean, body, monkeypatch):
+    planner, posture, home = lean
+    target = planner.com_target("left")
+    near = transform(rot_z(math.radians(-30)), home[:3, 3] + [0.03, 0.0, 0.04])
+    plain = body.solve("left", posture.pelvis, near, posture.joints, target, 4, 6)
+    given_up = body.solve("left", posture.pelvis, near, posture.joints, target, 4, 6,
+                          give_up_miss_m=0.03)
+    assert np.array_equal(plain.joints, given_up.joints)
+    passes = []
+    solve_legs = body._solve_legs
+    monkeypatch.setattr(body, "_solve_legs", lambda *a: passes.append(1) or solve_legs(*a))
+    far = transform(np.eye(3), home[:3, 3] + [0.25, 0.0, 0.0])  # 25 cm beyond the toes
+    result = body.solve("left", posture.pelvis, far, posture.joints, target, 4, 6,
+                        give_up_miss_m=0.03)
+    assert not result.reachable and len(passes) == 1
+
+
 def test_planner_kicks_forward_with_the_front_of_the_foot(lean, spec):
     planner, posture, home = lean
     ball = np.array([0.16, -0.10, BALL_RADIUS])
