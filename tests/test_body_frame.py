@@ -234,3 +234,15 @@ def test_standing_with_noisy_joints_gives_exactly_zero_odometry(model, stand):
     expected = compose(inverse(start), end)
     assert np.hypot(*expected[:2]) > 0.02
     assert np.hypot(*(total[:2] - expected[:2])) <= 0.0015 + 1e-9
+
+
+def test_a_fused_tilt_left_far_off_comes_back_once_the_imu_says_upright(model, stand):
+    """After a fall the fused tilt could stay 40 deg off: judged by itself it was never upright
+    again, no sole correction ran, and the ball was seen 20 cm nearer than it lay."""
+    frame = BodyFrame(model, tilt_gain=0.2)
+    frame.update(stand, np.eye(3), 20.0, 20.0)
+    frame._fused = pin.rpy.rpyToMatrix(math.radians(-26), math.radians(33), 0.0)  # as measured
+    for _ in range(40):  # 0.8 s standing on both feet, the IMU filter upright
+        state = frame.update(stand, np.eye(3), 20.0, 20.0)
+    tilt = math.degrees(math.acos(min(1.0, state.torso.rotation[2, 2])))
+    assert tilt < 0.5

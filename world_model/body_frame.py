@@ -320,7 +320,10 @@ class BodyFrame:
         else:
             predicted = self._fused @ (self._imu_previous.T @ imu)
         self._imu_previous = imu
-        upright = predicted[2, 2] > math.cos(MAX_TILT_FOR_SOLE_RAD)
+        # Upright by the fused estimate or by the IMU filter's own: after a fall the fused
+        # tilt could be left 40 deg off, and judged by itself alone it never came back (the
+        # robot then saw the ball 20 cm nearer than it was and kicked the air).
+        upright = max(predicted[2, 2], imu[2, 2]) > math.cos(MAX_TILT_FOR_SOLE_RAD)
         if upright and left_load_n is not None and right_load_n is not None and \
                 left_load_n + right_load_n >= MIN_SUPPORT_LOAD_N:
             sole = placements["left_sole" if left_load_n >= right_load_n else "right_sole"][0]
