@@ -157,15 +157,23 @@ class KickOnce(KickDecision):
 
     def _long_kick_walk(self, world: WorldModel) -> Reposition | None:
         """Before the first request of a kick farther than the flat-sole kick reaches, a walk to
-        the kicking foot's ball spot: the far kick (a swung sole) was optimised from there."""
+        the kicking foot's ball spot: the far kick (a swung sole) was optimised from there.
+        Asked more than `within_deg` to a side, the walk also turns round the ball until the
+        kick goes `turn_to_deg` to a side (when the spec gives it): across the body the kick
+        cannot swing its sole and goes about 1 m."""
         long = self.reposition.long_kick if self.reposition is not None else None
         if (long is None or not self.reposition.enabled or self.walks or self.distance_m is None
                 or self.distance_m <= long.beyond_m or not world.ball.known
-                or world.ball.speed > self.reposition.max_ball_speed_mps
-                or abs(self._direction_now()) > long.within_deg):
+                or world.ball.speed > self.reposition.max_ball_speed_mps):
             return None
-        return plan_reposition(self.reposition, world.ball.position, self._direction_now(),
-                               self._kick_foot or self.foot)
+        direction = self._direction_now()
+        if abs(direction) <= long.within_deg:
+            return plan_reposition(self.reposition, world.ball.position, direction,
+                                   self._kick_foot or self.foot)
+        if long.turn_to_deg is None:
+            return None
+        return plan_reposition(self.reposition, world.ball.position, direction,
+                               self._kick_foot or self.foot, max_direction_deg=long.turn_to_deg)
 
     def _start_walk(self, walk: Reposition, world: WorldModel, behaviors: BehaviorManager) -> None:
         self.walks.append(walk)

@@ -191,6 +191,10 @@ reposition:
   # kick was optimised with the ball at #2 (ahead of the kicking foot), and from a ball 0.2 m
   # ahead between the feet it rolled 1.5 m, not 2.9 m (bench pass, 3 m straight ahead): such
   # kicks walk to their ball spot first. Beyond 30 deg the swing is mostly faded (power).
+  # Asked more than within_deg to a side, the far kick first turns round the ball (through the
+  # orbit's waypoints, 0.04 to 0.24 m of walking for 15 to 90 deg) until it goes turn_to_deg
+  # to a side: across the body the sole cannot swing, and the kick goes about 1 m.
   long_kick:
     beyond_m: 1.65
-    within_deg: 30.0
+    within_deg: 10.0
+    turn_to_deg: 0.0

@@ -153,5 +153,13 @@ def test_a_far_kick_walks_to_its_ball_spot_first(spec):
     assert far is not None and far.turn_rad == 0.0
     assert np.allclose(far.ball_spot, ball_spot(spec.reposition, 0.0, far.foot))
     assert walk(long.beyond_m - 0.2, 0.0) is None
-    assert walk(long.beyond_m + 0.5, long.within_deg + 10.0) is None
+    for side in (60.0, -90.0):  # across the body: turn round the ball, then the far kick
+        turning = walk(long.beyond_m + 0.5, side)
+        assert turning is not None
+        assert math.degrees(turning.turn_rad) == pytest.approx(side - math.copysign(long.turn_to_deg, side))
+    spec_without_turn = spec.model_copy(update={"reposition": spec.reposition.model_copy(
+        update={"long_kick": long.model_copy(update={"turn_to_deg": None})})})
+    decision = KickOnce(long.within_deg + 10.0, long.beyond_m + 0.5, "auto", 0.4, 0.02,
+                        reposition=spec_without_turn.reposition)
+    assert decision._long_kick_walk(world) is None
     assert walk(None, 0.0) is None

@@ -69,17 +69,20 @@ def ball_spot(spec: RepositionSpec, direction_deg: float, foot: str) -> np.ndarr
 
 
 def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg: float,
-                    foot: str = "auto") -> Reposition | None:
+                    foot: str = "auto", max_direction_deg: float | None = None
+                    ) -> Reposition | None:
     """The shortest walk that puts the ball (robot frame, m) at a kicking foot's spot, keeping
     the heading; with `foot` 'auto' either foot may kick, but only for kicks at least
     `min_inward_deg` toward its support foot. A kick more than `max_direction_deg` to a side
     (behind the robot) also turns the robot toward it, by as much as brings the direction to
     `max_direction_deg`. None when no foot may, when the walk would be longer than
     `max_walk_m`, or shorter than the walk's position tolerance (the ball is already at a spot:
-    walking cannot help)."""
+    walking cannot help). `max_direction_deg` replaces the spec's (a far kick turns until it
+    goes nearly straight)."""
     if not math.isfinite(direction_deg):
         raise ValueError(f"direction_deg must be a finite number, got {direction_deg!r}")
-    turn_deg = math.copysign(max(0.0, abs(direction_deg) - spec.max_direction_deg), direction_deg)
+    max_direction_deg = spec.max_direction_deg if max_direction_deg is None else max_direction_deg
+    turn_deg = math.copysign(max(0.0, abs(direction_deg) - max_direction_deg), direction_deg)
     kick_deg = direction_deg - turn_deg
     feet = FEET if foot == "auto" else (foot,)
     ball = np.asarray(ball_robot, float)[:2]
