@@ -156,8 +156,9 @@ class KickOnce(KickDecision):
         self._start_walk(walk, world, behaviors)
 
     def _long_kick_walk(self, world: WorldModel) -> Reposition | None:
-        """Before the first request of a kick farther than the flat-sole kick reaches, a walk to
-        the kicking foot's ball spot: the far kick (a swung sole) was optimised from there.
+        """Before the first request of a kick farther than the flat-sole kick reaches, a walk that
+        puts the ball at the far kick's spot (`long_kick.ball_spot`, where the swung sole was
+        optimised; else the direction's).
         Asked more than `within_deg` to a side, the walk also turns round the ball until the
         kick goes `turn_to_deg` to a side (when the spec gives it): across the body the kick
         cannot swing its sole and goes about 1 m."""
@@ -169,11 +170,12 @@ class KickOnce(KickDecision):
         direction = self._direction_now()
         if abs(direction) <= long.within_deg:
             return plan_reposition(self.reposition, world.ball.position, direction,
-                                   self._kick_foot or self.foot)
+                                   self._kick_foot or self.foot, spot_right=long.ball_spot)
         if long.turn_to_deg is None:
             return None
         return plan_reposition(self.reposition, world.ball.position, direction,
-                               self._kick_foot or self.foot, max_direction_deg=long.turn_to_deg)
+                               self._kick_foot or self.foot, max_direction_deg=long.turn_to_deg,
+                               spot_right=long.ball_spot)
 
     def _start_walk(self, walk: Reposition, world: WorldModel, behaviors: BehaviorManager) -> None:
         self.walks.append(walk)

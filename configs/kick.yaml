@@ -194,7 +194,11 @@ reposition:
   # Asked more than within_deg to a side, the far kick first turns round the ball (through the
   # orbit's waypoints, 0.04 to 0.24 m of walking for 15 to 90 deg) until it goes turn_to_deg
   # to a side: across the body the sole cannot swing, and the kick goes about 1 m.
+  # The far kick wants the ball where it was optimised (#2): 2.8 m asked straight ahead, one
+  # kick each, from (0.15, -0.05) 2.94 m, (0.145, -0.045) 2.92, (0.15, -0.06) 2.96, (0.14,
+  # -0.05) 2.70, but from the flat kick's spot (0.16, -0.06) 2.30 and (0.175, -0.06) 1.90 m.
   long_kick:
     beyond_m: 1.65
     within_deg: 10.0
     turn_to_deg: 0.0
+    ball_spot: [0.15, -0.05]

@@ -155,6 +155,9 @@ class LongKickSpec(Strict):
 
     beyond_m: float = Field(gt=0, description="the flat-sole kick's farthest (m)")
     within_deg: float = Field(ge=0, le=90, description="where the far kick applies")
+    ball_spot: tuple[float, float] | None = Field(default=None, description=(
+        "where the far kick wants the ball (robot frame, m, right foot; mirrored for the "
+        "left), default the direction's reposition spot"))
     turn_to_deg: float | None = Field(default=None, ge=0, le=90, description=(
         "a far kick asked more than within_deg to a side first turns around the ball until "
         "it goes this far to a side (None: no turn; it is kicked as asked, flat-soled)"))

@@ -151,7 +151,8 @@ def test_a_far_kick_walks_to_its_ball_spot_first(spec):
 
     far = walk(long.beyond_m + 0.5, 0.0)
     assert far is not None and far.turn_rad == 0.0
-    assert np.allclose(far.ball_spot, ball_spot(spec.reposition, 0.0, far.foot))
+    side = 1.0 if far.foot == "right" else -1.0
+    assert np.allclose(far.ball_spot, [long.ball_spot[0], side * long.ball_spot[1]])
     assert walk(long.beyond_m - 0.2, 0.0) is None
     for side in (60.0, -90.0):  # across the body: turn round the ball, then the far kick
         turning = walk(long.beyond_m + 0.5, side)
@@ -163,3 +164,11 @@ def test_a_far_kick_walks_to_its_ball_spot_first(spec):
                         reposition=spec_without_turn.reposition)
     assert decision._long_kick_walk(world) is None
     assert walk(None, 0.0) is None
+
+
+def test_a_given_spot_is_the_right_foots_and_mirrored_for_the_left(spec):
+    ball = np.array([0.20, 0.0])
+    for foot, y in (("right", -0.05), ("left", 0.05)):
+        walk = plan_reposition(spec.reposition, ball, 0.0, foot, spot_right=(0.15, -0.05))
+        assert np.allclose(walk.ball_spot, [0.15, y])
+        assert np.allclose(walk.walk[:2], ball - walk.ball_spot)

@@ -69,8 +69,8 @@ def ball_spot(spec: RepositionSpec, direction_deg: float, foot: str) -> np.ndarr
 
 
 def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg: float,
-                    foot: str = "auto", max_direction_deg: float | None = None
-                    ) -> Reposition | None:
+                    foot: str = "auto", max_direction_deg: float | None = None,
+                    spot_right: tuple[float, float] | None = None) -> Reposition | None:
     """The shortest walk that puts the ball (robot frame, m) at a kicking foot's spot, keeping
     the heading; with `foot` 'auto' either foot may kick, but only for kicks at least
     `min_inward_deg` toward its support foot. A kick more than `max_direction_deg` to a side
@@ -78,7 +78,8 @@ def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg:
     `max_direction_deg`. None when no foot may, when the walk would be longer than
     `max_walk_m`, or shorter than the walk's position tolerance (the ball is already at a spot:
     walking cannot help). `max_direction_deg` replaces the spec's (a far kick turns until it
-    goes nearly straight)."""
+    goes nearly straight) and `spot_right` (the right foot's, mirrored for the left) the
+    direction's ball spot."""
     if not math.isfinite(direction_deg):
         raise ValueError(f"direction_deg must be a finite number, got {direction_deg!r}")
     max_direction_deg = spec.max_direction_deg if max_direction_deg is None else max_direction_deg
@@ -90,7 +91,8 @@ def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg:
     for kicking in feet:
         if inward_deg(kick_deg, kicking) < spec.min_inward_deg:
             continue  # that foot's workspace for the kick is too small to walk to
-        spot = ball_spot(spec, kick_deg, kicking)
+        spot = (ball_spot(spec, kick_deg, kicking) if spot_right is None else
+                np.array([spot_right[0], spot_right[1] * (1.0 if kicking == "right" else -1.0)]))
         if turn_deg == 0.0:
             # walking by (ball - spot) in the robot frame, heading kept, puts the ball at the spot
             options.append(Reposition(kicking, spot, np.append(ball - spot, 0.0)))
