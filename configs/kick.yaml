@@ -115,7 +115,7 @@ planning:
   com_offset_m: [0.0, -0.01]    # where the CoM is kept: from the support sole's centre (y mirrored for the right foot)
   com_iterations: 4
   yaw_iterations: 6
-  # A checked pose whose ankle misses by more than this after one pass is out of reach: the
+  # A checked pose whose ankle misses by more than this after any pass is out of reach: the
   # pelvis then moves by millimetres per iteration, and solving it five times more (the IK's
   # nearest solution is its slowest case, ~70 ms) took half the planner's time.
   give_up_miss_m: 0.03
@@ -190,10 +190,11 @@ reposition:
   # A kick asked farther than the flat-sole kick goes (the power table) swings the sole; that
   # kick was optimised with the ball at #2 (ahead of the kicking foot), and from a ball 0.2 m
   # ahead between the feet it rolled 1.5 m, not 2.9 m (bench pass, 3 m straight ahead): such
-  # kicks walk to their ball spot first. Beyond 30 deg the swing is mostly faded (power).
-  # Asked more than within_deg to a side, the far kick first turns round the ball (through the
-  # orbit's waypoints, 0.04 to 0.24 m of walking for 15 to 90 deg) until it goes turn_to_deg
-  # to a side: across the body the sole cannot swing, and the kick goes about 1 m.
+  # kicks walk to their ball spot first. The swing fades out from 0 to 45 deg (power), so at
+  # 30 deg a far kick went 1.65 to 2.0 m instead of 2.9: asked more than within_deg to a side,
+  # the far kick first turns round the ball (through the orbit's waypoints, 0.04 to 0.24 m of
+  # walking for 15 to 90 deg) until it goes turn_to_deg to a side; across the body the sole
+  # cannot swing at all, and the kick went about 1 m.
   # The far kick wants the ball where it was optimised (#2): 2.8 m asked straight ahead, one
   # kick each, from (0.15, -0.05) 2.94 m, (0.145, -0.045) 2.92, (0.15, -0.06) 2.96, (0.14,
   # -0.05) 2.70, but from the flat kick's spot (0.16, -0.06) 2.30 and (0.175, -0.06) 1.90 m.

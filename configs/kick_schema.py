@@ -115,7 +115,7 @@ class PlanningSpec(Strict):
     com_offset_m: tuple[float, float] = Field(description="CoM target from the support sole centre (m), y to the left for the left foot, mirrored for the right")
     com_iterations: int = Field(ge=1)
     yaw_iterations: int = Field(ge=1)
-    give_up_miss_m: float = Field(gt=0, description="a checked pose missed by more (m) after one solver pass is out of reach")
+    give_up_miss_m: float = Field(gt=0, description="a checked pose missed by more (m) after any solver pass is out of reach")
 
 
 class FootBlock(Strict):
@@ -150,17 +150,27 @@ class BallSpot(Strict):
 
 
 class LongKickSpec(Strict):
-    """A kick asked farther than `beyond_m`, within `within_deg` of straight ahead, first walks
-    to its ball spot."""
+    """A kick asked farther than `beyond_m` first walks so that the ball lies at `ball_spot`;
+    within `within_deg` of straight ahead the walk keeps the heading, farther to a side it also
+    turns round the ball until the kick goes `turn_to_deg` to a side (without `turn_to_deg`
+    such a kick is taken from where the robot stands)."""
 
     beyond_m: float = Field(gt=0, description="the flat-sole kick's farthest (m)")
-    within_deg: float = Field(ge=0, le=90, description="where the far kick applies")
+    within_deg: float = Field(ge=0, le=90, description="up to this far to a side the far kick "
+                              "walks without turning")
     ball_spot: tuple[float, float] | None = Field(default=None, description=(
         "where the far kick wants the ball (robot frame, m, right foot; mirrored for the "
         "left), default the direction's reposition spot"))
     turn_to_deg: float | None = Field(default=None, ge=0, le=90, description=(
         "a far kick asked more than within_deg to a side first turns around the ball until "
         "it goes this far to a side (None: no turn; it is kicked as asked, flat-soled)"))
+
+    @model_validator(mode="after")
+    def _turn_within_the_straight_range(self) -> "LongKickSpec":
+        if self.turn_to_deg is not None and self.turn_to_deg > self.within_deg:
+            raise ValueError(f"turn_to_deg ({self.turn_to_deg}) must be at most within_deg "
+                             f"({self.within_deg}): the turn must end where no turn is needed")
+        return self
 
 
 class RepositionSpec(Strict):

@@ -135,8 +135,9 @@ def test_a_kick_behind_the_robot_turns_and_kicks():
 
 
 def test_a_far_kick_walks_to_its_ball_spot_first(spec):
-    """A kick asked beyond the flat-sole kick's reach, near straight ahead, walks to the ball
-    spot before its first request; a nearer one, or one far to a side, kicks from where it is."""
+    """A kick asked beyond the flat-sole kick's reach walks to the far kick's ball spot before
+    its first request, turning round the ball when it is asked far to a side; a nearer one
+    kicks from where it is, and without `turn_to_deg` so does one far to a side."""
     from types import SimpleNamespace
 
     from agent.kick_decision import KickOnce
@@ -151,13 +152,17 @@ def test_a_far_kick_walks_to_its_ball_spot_first(spec):
 
     far = walk(long.beyond_m + 0.5, 0.0)
     assert far is not None and far.turn_rad == 0.0
-    side = 1.0 if far.foot == "right" else -1.0
-    assert np.allclose(far.ball_spot, [long.ball_spot[0], side * long.ball_spot[1]])
+    def far_spot(foot):
+        return [long.ball_spot[0], long.ball_spot[1] * (1.0 if foot == "right" else -1.0)]
+
+    assert np.allclose(far.ball_spot, far_spot(far.foot))
     assert walk(long.beyond_m - 0.2, 0.0) is None
-    for side in (60.0, -90.0):  # across the body: turn round the ball, then the far kick
-        turning = walk(long.beyond_m + 0.5, side)
+    for direction in (60.0, -90.0):  # across the body: turn round the ball, then the far kick
+        turning = walk(long.beyond_m + 0.5, direction)
         assert turning is not None
-        assert math.degrees(turning.turn_rad) == pytest.approx(side - math.copysign(long.turn_to_deg, side))
+        assert math.degrees(turning.turn_rad) == pytest.approx(
+            direction - math.copysign(long.turn_to_deg, direction))
+        assert np.allclose(turning.ball_spot, far_spot(turning.foot))
     spec_without_turn = spec.model_copy(update={"reposition": spec.reposition.model_copy(
         update={"long_kick": long.model_copy(update={"turn_to_deg": None})})})
     decision = KickOnce(long.within_deg + 10.0, long.beyond_m + 0.5, "auto", 0.4, 0.02,

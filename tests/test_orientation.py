@@ -73,3 +73,12 @@ def test_filter_does_not_leak_native_memory(agent_spec):
     for _ in range(100000):
         f.update(gyro, up, 0.02)
     assert _resident_mb() - before < 2.0
+
+
+def test_nearest_rotation_of_a_reflection_is_a_proper_rotation():
+    reflected = np.diag([1.0, 1.0, -1.0]) @ pin.rpy.rpyToMatrix(0.1, 0.2, 0.3)
+    fixed = nearest_rotation(reflected)
+    assert np.linalg.det(fixed) == pytest.approx(1.0)
+    assert np.allclose(fixed.T @ fixed, np.eye(3))
+    with pytest.raises(ValueError, match="not finite"):
+        nearest_rotation(np.full((3, 3), np.nan))

@@ -16,6 +16,8 @@ def nearest_rotation(matrix: np.ndarray) -> np.ndarray:
     """The rotation matrix nearest to a 3x3 `matrix` (Frobenius norm): removes the drift that
     repeated products of rotations accumulate. (Not ``pin.Quaternion(matrix)``: Pinocchio 4.1's
     quaternion built from a matrix leaks 80 bytes each time, 0.5 MB a minute per agent.)"""
+    if not np.all(np.isfinite(matrix)):
+        raise ValueError(f"a rotation estimate is not finite: {matrix!r}")
     u, _, vt = np.linalg.svd(matrix)
     if np.linalg.det(u @ vt) < 0.0:
         u[:, -1] = -u[:, -1]
