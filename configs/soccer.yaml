@@ -33,7 +33,8 @@ ball_play:
   dribble_utility: 0.2            # below a 3 m sideways pass (0.25): passes are preferred
   # A carry rolls about as far as the flat-sole kick goes (1.65 m): the keyframe kick has one
   # power and its carries roll 2.6 m toward the goal; with 0.8 m the omni team lost 0-4 over
-  # `bench match --half-duration 120` (10 matches), with 1.6 m it drew 1-1.
+  # `bench match --half-duration 120` (10 matches), with 1.6 m (and far kicks walked to their
+  # own spot, reposition.long_kick.ball_spot) it drew 1-1.
   dribble_distance_m: 1.6
   kick_power_margin: 1.1
   max_kick_distance_m: 2.8        # the power table's farthest (configs/kick.yaml)
