@@ -57,6 +57,12 @@ def role_of(s: Situation, spec: RolesSpec, active: int | None) -> str:
     return SUPPORTER
 
 
+def mate_is_passing(s: Situation) -> bool:
+    """Whether a teammate says it is passing: the pass is aimed at where its receiver stood
+    when it decided, so supporters hold their places until the ball is on its way."""
+    return any(mate.intention == "pass" for mate in s.mates.values())
+
+
 def supporter_index(s: Situation, spec: RolesSpec, active: int | None) -> int:
     """This supporter's place in the order of the team's supporters (by number)."""
     numbers = sorted(n for n in [s.number, *s.mates] if n not in (active, spec.goalkeeper_number))

@@ -25,8 +25,8 @@ import numpy as np
 from agent.ball_play import choose, kick_direction_deg
 from agent.keyframe_kick_decision import KeyframeKickOnce
 from agent.kick_decision import KickOnce
-from agent.roles import (ACTIVE, GOALKEEPER, active_player, goalkeeper_target, role_of,
-                         supporter_index, supporter_target)
+from agent.roles import (ACTIVE, GOALKEEPER, active_player, goalkeeper_target, mate_is_passing,
+                         role_of, supporter_index, supporter_target)
 from agent.situation import Situation, situation_from
 from behaviors.base import BehaviorManager
 from behaviors.walk.footsteps import relative, wrap_angle
@@ -131,6 +131,9 @@ class SoccerDecision:
         elif self.role == GOALKEEPER:
             self.intention = "goalkeeper"
             self._walk_to(goalkeeper_target(s, self.spec.support), behaviors)
+        elif self.spec.support.hold_while_mate_passes and mate_is_passing(s):
+            self.intention = "receive"
+            behaviors.request("stand")
         else:
             self.intention = "support"
             index = supporter_index(s, self.spec.roles, self._active)

@@ -18,6 +18,10 @@ support:
   open_shift_m: 0.5
   goalkeeper_line_m: 0.25
   goalkeeper_follow: 0.5
+  # A pass is aimed at where its receiver stood at the decision, and the kick takes 1 to 7 s
+  # (walks round the ball included): supporters walking on meanwhile were 0.9 to 1.9 m from
+  # the ball's path in the default match (seed 0, 0 of 6 passes completed).
+  hold_while_mate_passes: true
 
 ball_play:
   shot_range_m: 3.0

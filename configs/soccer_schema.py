@@ -32,6 +32,8 @@ class SupportSpec(Strict):
                                      "its goal line ...")
     goalkeeper_follow: float = Field(ge=0, le=1, description="... at this fraction of the "
                                      "ball's y, within the goal's width")
+    hold_while_mate_passes: bool = Field(description="supporters stand where they are while a "
+                                         "teammate says it is passing")
 
 
 class BallPlaySpec(Strict):

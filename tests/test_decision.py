@@ -126,3 +126,23 @@ def test_a_mistyped_soccer_key_is_named(tmp_path):
     bad.write_text((CONFIG_DIR / "soccer.yaml").read_text().replace("shot_range_m", "shot_rang_m"))
     with pytest.raises(ConfigError, match=r"soccer.yaml: key 'ball_play.shot_rang_m': unknown key"):
         load(SoccerSpec, bad)
+
+
+def test_supporters_hold_their_places_while_a_teammate_passes(spec, monkeypatch):
+    """The pass is aimed at where the receiver stood at the decision: supporters stand still
+    while a teammate says it is passing, and walk to their places otherwise."""
+    import agent.soccer_decision as soccer_decision
+    from types import SimpleNamespace
+
+    requests = []
+    behaviors = SimpleNamespace(request=lambda name, **kwargs: requests.append(name))
+    world = SimpleNamespace(time_s=0.0, team_message=lambda intention: intention)
+    for intention, expected in (("pass", "stand"), ("go_to_ball", "walk_to_pose")):
+        passer = Mate(2, np.array([0.3, 0.0]), 0.0, False, intention)
+        s = situation(pose=(-2.0, 1.5, 0.0), ball=(0.5, 0.0), mates=[passer], number=3)
+        monkeypatch.setattr(soccer_decision, "situation_from", lambda world, number, s=s: s)
+        decision = soccer_decision.SoccerDecision(spec, 3, (-2.0, 1.5, 0.0))
+        requests.clear()
+        decision.decide(world, behaviors)
+        assert decision.role == "supporter" and requests == [expected]
+        assert decision.intention == ("receive" if intention == "pass" else "support")
