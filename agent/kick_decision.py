@@ -36,6 +36,12 @@ class KickDecision:
     _steady_since: float | None = field(default=None, repr=False)
 
     @property
+    def kicking(self) -> bool:
+        """The kick behavior has been asked for (each kicker's ``_state`` is then "kick"): from
+        here on the kick is played or refused; before, the decision may still drop it."""
+        return getattr(self, "_state", None) == "kick"
+
+    @property
     def ball_seen_since(self) -> float | None:
         """Agent time (s) since which the ball has been tracked without a break, or None."""
         return self._seen_since

@@ -27,7 +27,7 @@ from agent.keyframe_kick_decision import KeyframeKickOnce
 from agent.kick_decision import KickOnce
 from agent.roles import (ACTIVE, GOALKEEPER, active_player, goalkeeper_target, mate_is_passing,
                          role_of, supporter_index, supporter_target)
-from agent.situation import Situation, situation_from
+from agent.situation import Situation, segment_distance, situation_from
 from behaviors.base import BehaviorManager
 from behaviors.walk.footsteps import relative, wrap_angle
 from configs.keyframe_schema import KeyframeKickSpec
@@ -252,6 +252,13 @@ class SoccerDecision:
         self._kicking(world, behaviors)
 
     def _kicking(self, world: WorldModel, behaviors: BehaviorManager) -> None:
+        if self._pass_blocked():
+            record = self.kicks[-1]
+            record.finished_s, record.kicked = world.time_s, False
+            record.reason += " [dropped before the kick: an opponent in the line]"
+            self._state, self._sub = "play", None
+            behaviors.request("stand")
+            return
         self._sub.decide(world, behaviors)
         over = self._sub.finished and behaviors.current.done()
         if over or world.time_s - self._sub_started > self.spec.kick.give_up_s:
@@ -259,6 +266,15 @@ class SoccerDecision:
             record.finished_s = world.time_s
             record.kicked = bool(over and self._sub_kicked(behaviors))
             self._state, self._sub = "play", None
+
+    def _pass_blocked(self) -> bool:
+        """A pass not kicked yet whose line from the ball to its target an opponent has come
+        within `blocked_m` of (as this player sees them now)."""
+        record, s = self.kicks[-1], self._situation
+        if record.kind != "pass" or self._sub.kicking or s is None or s.ball is None:
+            return False
+        near = self.spec.ball_play.blocked_m
+        return any(segment_distance(o, s.ball, record.target) < near for o in s.opponents)
 
     def _sub_kicked(self, behaviors: BehaviorManager) -> bool:
         """Whether the kick was played (not refused, not given up)."""

@@ -34,6 +34,9 @@ ball_play:
   pass_progress_weight: 0.25
   pass_distance_weight: 0.05
   open_m: 0.35
+  # Walking round the ball before a far pass takes seconds: in the default match (seed 0) an
+  # opponent walked into the line meanwhile and the pass hit it.
+  blocked_m: 0.2
   dribble_utility: 0.2            # below a 3 m sideways pass (0.25): passes are preferred
   # A carry rolls about as far as the flat-sole kick goes (1.65 m): the keyframe kick has one
   # power and its carries roll 2.6 m toward the goal; with 0.8 m the omni team lost 0-4 over

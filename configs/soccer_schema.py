@@ -2,7 +2,7 @@
 agent/soccer_decision.py). SI units unless a key says otherwise (`*_deg`)."""
 from __future__ import annotations
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from configs.schema import Strict
 
@@ -52,11 +52,21 @@ class BallPlaySpec(Strict):
     pass_distance_weight: float = Field(ge=0, description="... minus this per m of pass")
     open_m: float = Field(gt=0, description="a line (pass, shot) is open when no opponent is "
                           "nearer than this to it")
+    blocked_m: float = Field(gt=0, description="a pass decided but not yet kicked is dropped "
+                             "when an opponent comes this near its line (below open_m: the "
+                             "estimates' jitter does not drop it)")
     dribble_utility: float
     dribble_distance_m: float = Field(gt=0)
     kick_power_margin: float = Field(gt=0, description="passes are kicked this factor farther "
                                      "than the receiver (the ball should reach, not stop short)")
     max_kick_distance_m: float = Field(gt=0)
+
+    @model_validator(mode="after")
+    def _blocked_inside_open(self) -> "BallPlaySpec":
+        if self.blocked_m >= self.open_m:
+            raise ValueError(f"blocked_m ({self.blocked_m}) must be below open_m ({self.open_m}): "
+                             "a pass just decided as open would be dropped at once")
+        return self
 
 
 class ApproachSpec(Strict):

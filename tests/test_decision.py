@@ -146,3 +146,31 @@ def test_supporters_hold_their_places_while_a_teammate_passes(spec, monkeypatch)
         decision.decide(world, behaviors)
         assert decision.role == "supporter" and requests == [expected]
         assert decision.intention == ("receive" if intention == "pass" else "support")
+
+
+def test_a_pass_not_kicked_yet_is_dropped_when_an_opponent_walks_into_its_line(spec):
+    """Walking round the ball before a far pass takes seconds: an opponent that has come within
+    blocked_m of the line meanwhile drops the pass (not an attempt); once the kick behavior is
+    asked for, or with the line clear, the pass goes on."""
+    from types import SimpleNamespace
+
+    from agent.soccer_decision import KickRecord, SoccerDecision
+
+    requests = []
+    behaviors = SimpleNamespace(request=lambda name, **kwargs: requests.append(name))
+    world = SimpleNamespace(time_s=12.0)
+    for opponent, kicking, dropped in (((1.0, 0.1), False, True), ((1.0, 0.1), True, False),
+                                       ((1.0, 0.3), False, False)):
+        decision = SoccerDecision(spec, 3, (0.0, 0.0, 0.0))
+        decision.kicks.append(KickRecord(10.0, "pass", (2.0, 0.0), 2, 2.2, 0.0, "pass to #2"))
+        decision._situation = situation(ball=(0.0, 0.0), opponents=[opponent], number=3)
+        decision._state = "kick"
+        decision._sub = SimpleNamespace(kicking=kicking, finished=False,
+                                        decide=lambda world, behaviors: None)
+        requests.clear()
+        decision._kicking(world, behaviors)
+        record = decision.kicks[-1]
+        assert (record.kicked is False and record.finished_s == 12.0) == dropped
+        assert (decision._state == "play" and requests == ["stand"]) == dropped
+    with pytest.raises(ValueError, match="blocked_m"):
+        spec.ball_play.model_validate({**spec.ball_play.model_dump(), "blocked_m": 0.5})
