@@ -64,6 +64,7 @@ class KickRecord:
     reason: str
     finished_s: float | None = None
     kicked: bool | None = None
+    dropped: str | None = None  # why the decision dropped it before the kick, if it did
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -255,7 +256,7 @@ class SoccerDecision:
         if self._pass_blocked():
             record = self.kicks[-1]
             record.finished_s, record.kicked = world.time_s, False
-            record.reason += " [dropped before the kick: an opponent in the line]"
+            record.dropped = "an opponent came into the line"
             self._state, self._sub = "play", None
             behaviors.request("stand")
             return

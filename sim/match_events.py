@@ -72,6 +72,9 @@ class PlayJudge:
         record = watched.record
         if record.finished_s is not None and record.kicked is False:
             watched.judged = True  # not played: not an attempt
+            if record.dropped:
+                simulation.log_event("pass_dropped", f"{watched.player.team} {watched.player.number}"
+                                     f" -> #{record.receiver}: pass dropped ({record.dropped})")
             return
         speed = float(np.linalg.norm(simulation.world.ball_velocity()[:2]))
         watched.rolling = watched.rolling or speed > self.rolling_mps

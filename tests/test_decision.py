@@ -171,6 +171,7 @@ def test_a_pass_not_kicked_yet_is_dropped_when_an_opponent_walks_into_its_line(s
         decision._kicking(world, behaviors)
         record = decision.kicks[-1]
         assert (record.kicked is False and record.finished_s == 12.0) == dropped
+        assert (record.dropped is not None) == dropped
         assert (decision._state == "play" and requests == ["stand"]) == dropped
     with pytest.raises(ValueError, match="blocked_m"):
         spec.ball_play.model_validate({**spec.ball_play.model_dump(), "blocked_m": 0.5})

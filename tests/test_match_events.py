@@ -76,6 +76,12 @@ def test_a_pass_that_stops_short_is_missed_and_one_not_played_is_no_attempt():
                                    finished_s=3.5, kicked=False))
     judge.update(simulation)
     assert len(judge.attempted) == 1  # the refused one is not an attempt
+    passer.kicks.append(KickRecord(4.0, "pass", (3.0, 0.0), 3, 3.0, 0.0, "pass to #3",
+                                   finished_s=4.5, kicked=False, dropped="an opponent in the line"))
+    judge.update(simulation)
+    assert len(judge.attempted) == 1
+    assert [text for _, text in simulation.events if "dropped" in text] == [
+        "blue 2 -> #3: pass dropped (an opponent in the line)"]
 
 
 def test_shots_are_counted():
