@@ -164,6 +164,10 @@ reposition:
   # in 10 (bench kick, #3 at -45). Such kicks are walked to with the other foot's inner side.
   min_inward_deg: 0
   max_walk_m: 0.3
+  # A walk that turns round the ball goes along a chord of the circle on which the robot stands
+  # about the ball: a kick straight back with the ball 0.24 m ahead needs 0.33 m, and refused
+  # with 0.3 m a player decided the same backward pass 50 times in 33 s (default match, seed 0).
+  max_turn_walk_m: 0.5
   # Kicks more than this far to a side (behind the robot: the heel kick's workspace is empty
   # for a ball ahead) are refused from where the robot stands; the walk then also turns the
   # robot toward the target by the excess, and the kick goes at this angle.

@@ -181,6 +181,8 @@ class RepositionSpec(Strict):
     min_inward_deg: float = Field(ge=-180, le=180, description="a foot is walked to only for "
                                   "kicks at least this far toward its support foot")
     max_walk_m: float = Field(gt=0, description="farther walks are refused")
+    max_turn_walk_m: float = Field(gt=0, description="... and farther walks that also turn the "
+                                   "robot round the ball")
     max_direction_deg: float = Field(gt=0, le=180, description="kicks farther to a side turn "
                                      "the robot by the excess first")
     orbit: OrbitSpec = Field(description="a walk that turns goes around the ball")

@@ -79,6 +79,18 @@ def test_a_kick_behind_the_robot_turns_it_first(spec, direction_deg):
     assert np.allclose(walk.walk, [ball[0] + x, ball[1] + y, theta])
 
 
+def test_a_turn_round_the_ball_may_walk_farther_than_a_sidestep(spec):
+    """Straight back with the ball 0.24 m ahead the turn's chord is about 0.33 m: more than a
+    sidestep may walk (max_walk_m), within max_turn_walk_m."""
+    r = spec.reposition
+    ball = np.array([0.24, -0.02])
+    walk = plan_reposition(r, ball, 177.0)
+    assert walk is not None and walk.turn_rad != 0.0
+    assert r.max_walk_m < walk.distance_m <= r.max_turn_walk_m
+    tight = r.model_copy(update={"max_turn_walk_m": r.max_walk_m})
+    assert plan_reposition(tight, ball, 177.0) is None
+
+
 def test_unknown_walk_settings_are_a_config_error(tmp_path):
     text = (CONFIG_DIR / "kick.yaml").read_text().replace(
         "    position_gain_per_s: 3.0\n", "    position_gain: 3.0\n")

@@ -76,7 +76,8 @@ def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg:
     `min_inward_deg` toward its support foot. A kick more than `max_direction_deg` to a side
     (behind the robot) also turns the robot toward it, by as much as brings the direction to
     `max_direction_deg`. None when no foot may, when the walk would be longer than
-    `max_walk_m`, or shorter than the walk's position tolerance (the ball is already at a spot:
+    `max_walk_m` (`max_turn_walk_m` when it turns), or shorter than the walk's position
+    tolerance (the ball is already at a spot:
     walking cannot help). `max_direction_deg` replaces the spec's (a far kick turns until it
     goes nearly straight) and `spot_right` (the right foot's, mirrored for the left) the
     direction's ball spot."""
@@ -107,6 +108,6 @@ def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg:
     shortest = spec.position_tolerance_m or 0.0
     if best.turn_rad == 0.0 and not shortest <= best.distance_m <= spec.max_walk_m:
         return None
-    if best.distance_m > spec.max_walk_m:
+    if best.distance_m > (spec.max_turn_walk_m if best.turn_rad else spec.max_walk_m):
         return None
     return best
