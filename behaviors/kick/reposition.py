@@ -77,9 +77,9 @@ def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg:
     (behind the robot) also turns the robot toward it, by as much as brings the direction to
     `max_direction_deg`. None when no foot may, when the walk would be longer than
     `max_walk_m` (`max_turn_walk_m` when it turns), or shorter than the walk's position
-    tolerance (the ball is already at a spot: walking cannot help). `max_direction_deg` replaces the spec's (a far kick turns until it
-    goes nearly straight) and `spot_right` (the right foot's, mirrored for the left) the
-    direction's ball spot."""
+    tolerance (the ball is already at a spot: walking cannot help). `max_direction_deg`
+    replaces the spec's (a far kick turns until it goes nearly straight) and `spot_right` (the
+    right foot's, mirrored for the left) the direction's ball spot."""
     if not math.isfinite(direction_deg):
         raise ValueError(f"direction_deg must be a finite number, got {direction_deg!r}")
     max_direction_deg = spec.max_direction_deg if max_direction_deg is None else max_direction_deg
