@@ -9,8 +9,11 @@ ball is active, number 1 keeps goal, the others support) and
   or carrying the ball forward (`agent.ball_play`, the reason logged), and kicks: with the
   omnidirectional kick toward the target from wherever it stands (`agent.kick_decision`), or,
   in a keyframe team, after walking around the ball to the keyframe kick's alignment
-  (`agent.keyframe_kick_decision`);
-* the goalkeeper and the supporters walk to their places (field pose from the localisation).
+  (`agent.keyframe_kick_decision`); a pass not kicked yet is dropped when an opponent comes
+  within `blocked_m` of its line;
+* the goalkeeper and the supporters walk to their places (field pose from the localisation);
+  while a teammate says it is passing, the supporters stand where they are (the pass is
+  aimed there).
 
 Team talk every `say_every_s`: pose, ball and intention. Wrapped in `FallGuard` by the match,
 so a fallen player gets up first.
