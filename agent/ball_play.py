@@ -32,8 +32,13 @@ class Option:
         return f"{self.kind}{who} ({self.utility:.2f}{', ' + self.note if self.note else ''})"
 
 
+def line_clear(s: Situation, a, b, clearance_m: float) -> bool:
+    """Whether no opponent (as this player sees them) is within `clearance_m` of segment a-b."""
+    return all(segment_distance(o, a, b) >= clearance_m for o in s.opponents)
+
+
 def _open(s: Situation, a, b, spec: BallPlaySpec) -> bool:
-    return all(segment_distance(o, a, b) >= spec.open_m for o in s.opponents)
+    return line_clear(s, a, b, spec.open_m)
 
 
 def shot_option(s: Situation, spec: BallPlaySpec) -> Option | None:

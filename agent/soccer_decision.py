@@ -25,12 +25,12 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from agent.ball_play import choose, kick_direction_deg
+from agent.ball_play import choose, kick_direction_deg, line_clear
 from agent.keyframe_kick_decision import KeyframeKickOnce
 from agent.kick_decision import KickOnce
 from agent.roles import (ACTIVE, GOALKEEPER, active_player, goalkeeper_target, mate_is_passing,
                          role_of, supporter_index, supporter_target)
-from agent.situation import Situation, segment_distance, situation_from
+from agent.situation import Situation, situation_from
 from behaviors.base import BehaviorManager
 from behaviors.walk.footsteps import relative, wrap_angle
 from configs.keyframe_schema import KeyframeKickSpec
@@ -277,8 +277,7 @@ class SoccerDecision:
         record, s = self.kicks[-1], self._situation
         if record.kind != "pass" or self._sub.kicking or s is None or s.ball is None:
             return False
-        near = self.spec.ball_play.blocked_m
-        return any(segment_distance(o, s.ball, record.target) < near for o in s.opponents)
+        return not line_clear(s, s.ball, record.target, self.spec.ball_play.blocked_m)
 
     def _sub_kicked(self, behaviors: BehaviorManager) -> bool:
         """Whether the kick was played (not refused, not given up)."""
