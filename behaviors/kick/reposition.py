@@ -58,6 +58,12 @@ def inward_deg(direction_deg: float, foot: str) -> float:
     return direction_deg if foot == "right" else -direction_deg
 
 
+def for_foot(right_spot_xy, foot: str) -> np.ndarray:
+    """A spot given for the right foot (robot frame, m), mirrored across x for the left."""
+    x, y = right_spot_xy
+    return np.array([float(x), float(y) if foot == "right" else -float(y)])
+
+
 def ball_spot(spec: RepositionSpec, direction_deg: float, foot: str) -> np.ndarray:
     """Where the ball should lie (robot frame, m) for `foot` to kick toward `direction_deg`:
     the spots interpolated linearly by inward direction, held beyond the last ones."""
@@ -65,7 +71,7 @@ def ball_spot(spec: RepositionSpec, direction_deg: float, foot: str) -> np.ndarr
     angles = [s.inward_deg for s in spec.ball_spots]
     x = float(np.interp(angle, angles, [s.x for s in spec.ball_spots]))
     y = float(np.interp(angle, angles, [s.y for s in spec.ball_spots]))
-    return np.array([x, y if foot == "right" else -y])
+    return for_foot((x, y), foot)
 
 
 def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg: float,
@@ -91,8 +97,8 @@ def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg:
     for kicking in feet:
         if inward_deg(kick_deg, kicking) < spec.min_inward_deg:
             continue  # that foot's workspace for the kick is too small to walk to
-        spot = (ball_spot(spec, kick_deg, kicking) if spot_right is None else
-                np.array([spot_right[0], spot_right[1] * (1.0 if kicking == "right" else -1.0)]))
+        spot = (ball_spot(spec, kick_deg, kicking) if spot_right is None
+                else for_foot(spot_right, kicking))
         if turn_deg == 0.0:
             # walking by (ball - spot) in the robot frame, heading kept, puts the ball at the spot
             options.append(Reposition(kicking, spot, np.append(ball - spot, 0.0)))
