@@ -183,6 +183,27 @@ def test_gait_zmp_plan_stays_inside_the_support_polygon(walk_config, robot_model
 
 # --- walk to pose on a kinematic model -----------------------------------------------------------
 
+def test_the_zmp_reference_blends_each_ramp_by_minimum_jerk_and_keeps_held_knots():
+    from behaviors.stand import minimum_jerk
+    from behaviors.walk.gait import RAMP_SAMPLES
+
+    times = np.array([0.0, 0.1, 0.4, 0.4, 0.5])
+    points = np.array([[0.0, 0.0], [0.0, 0.05], [0.0, 0.05], [0.02, -0.05], [0.02, -0.05]])
+    t, p = GaitGenerator._smoothed(times, points)
+    ramp = len(RAMP_SAMPLES) - 1
+    # a ramp per change of the ZMP over time; a hold, or a change in no time, its end knot alone
+    assert len(t) == 1 + ramp + 1 + 1 + 1
+    assert np.all(np.diff(t) >= 0.0)
+    for knot in range(len(times)):  # every knot is on the reference, exactly
+        assert np.any((t == times[knot]) & np.all(p == points[knot], axis=1))
+    s = RAMP_SAMPLES[1:]
+    assert np.allclose(t[1:1 + ramp], 0.1 * s)
+    assert np.allclose(p[1:1 + ramp, 1], 0.05 * np.array([minimum_jerk(x) for x in s]))
+    assert np.allclose(p[1:1 + ramp, 0], 0.0)
+    one_t, one_p = GaitGenerator._smoothed(times[:1], points[:1])
+    assert np.array_equal(one_t, times[:1]) and np.array_equal(one_p, points[:1])
+
+
 @pytest.mark.parametrize("start,target", [
     ((0.0, 0.0, 0.0), (2.0, 1.0, 1.5)), ((0.0, 0.0, 0.0), (-1.0, 0.5, 0.0)),
     ((1.0, -1.0, 3.0), (0.0, 0.0, -1.0)), ((0.0, 0.0, 0.0), (0.1, 0.0, 0.0))])

@@ -23,6 +23,7 @@ import numpy as np
 from agent.interface import JOINT_INDEX, JOINT_NAMES
 from behaviors.motion.leg_ik import LegIK, LegsSolution, pose12_from
 from behaviors.motion.robot_model import RobotModel
+from behaviors.stand import minimum_jerk
 from behaviors.walk.footsteps import (LEFT, RIGHT, Footstep, FootstepPlanner, compose, midpoint,
                                       other_side, relative, side_sign, wrap_angle)
 from behaviors.walk.zmp_preview import PreviewController, PreviewTracker
@@ -33,11 +34,8 @@ LEG_PREFIX = {LEFT: "L", RIGHT: "R"}
 LEG_JOINTS = ("HipYawPitch", "HipRoll", "HipPitch", "KneePitch", "AnklePitch", "AnkleRoll")
 MAX_PREVIEW_STEPS = 64
 RAMP_SAMPLES = np.linspace(0.0, 1.0, 9)  # resolution of the smoothed ZMP transitions
-
-
-def minimum_jerk(s: float) -> float:
-    s = min(max(s, 0.0), 1.0)
-    return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
+_RAMP_S = RAMP_SAMPLES[1:]
+_RAMP_BLEND = np.array([minimum_jerk(float(x)) for x in _RAMP_S])
 
 
 def rot_z(a: float) -> np.ndarray:
@@ -236,20 +234,20 @@ class GaitGenerator:
     def _smoothed(times: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Each linear ramp between knots replaced by a sampled minimum-jerk transition (the
         ZMP then moves between the feet without corners the preview controller would
-        anticipate early)."""
+        anticipate early). Runs every cycle of every walking robot: vectorised."""
         if len(times) < 2:
             return times, points
-        out_t, out_p = [times[0]], [points[0]]
-        for a in range(len(times) - 1):
-            t0, t1, p0, p1 = times[a], times[a + 1], points[a], points[a + 1]
-            if np.allclose(p0, p1) or t1 <= t0:
-                out_t.append(t1)
-                out_p.append(p1)
-                continue
-            for s in RAMP_SAMPLES[1:]:
-                out_t.append(t0 + s * (t1 - t0))
-                out_p.append(p0 + minimum_jerk(s) * (p1 - p0))
-        return np.array(out_t), np.array(out_p)
+        t0, t1, p0, p1 = times[:-1], times[1:], points[:-1], points[1:]
+        # np.allclose(p0, p1) per segment, written out
+        held = np.all(np.abs(p1 - p0) <= 1e-8 + 1e-5 * np.abs(p1), axis=1) | (t1 <= t0)
+        ramp_t = t0[:, None] + _RAMP_S[None, :] * (t1 - t0)[:, None]
+        ramp_p = p0[:, None, :] + _RAMP_BLEND[None, :, None] * (p1 - p0)[:, None, :]
+        # a held segment (no ZMP change, or no time) is its end knot alone, exactly
+        ramp_t[held, -1], ramp_p[held, -1] = t1[held], p1[held]
+        keep = np.ones(ramp_t.shape, bool)
+        keep[held, :-1] = False
+        return (np.concatenate([times[:1], ramp_t[keep]]),
+                np.concatenate([points[:1], ramp_p[keep]]))
 
     def _knots(self) -> tuple[np.ndarray, np.ndarray]:
         """Breakpoints (times, ZMP xy) of the piecewise-linear ZMP reference from now on."""

@@ -31,8 +31,9 @@ from behaviors.base import Behavior
 from behaviors.fall import torso_rate
 from behaviors.motion.leg_ik import LegIK, rpy_from_pose12
 from behaviors.motion.robot_model import RobotModel
+from behaviors.stand import minimum_jerk
 from behaviors.walk.footsteps import LEFT, RIGHT, compose, relative, side_sign, wrap_angle
-from behaviors.walk.gait import GaitFrame, GaitGenerator, minimum_jerk
+from behaviors.walk.gait import GaitFrame, GaitGenerator
 from configs.walk_schema import WalkSpec
 
 if TYPE_CHECKING:
