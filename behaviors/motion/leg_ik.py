@@ -744,6 +744,8 @@ def _bounded_step(q, grad, hess, free, damping, lower, upper):
 
 
 YAW_GRID_POINTS = 25  # position-first: HipYawPitch values tried before the golden section
+# ... which then narrows the bracket of two grid spacings (0.16 rad) to 1e-5 rad
+GOLDEN_SECTION_ITERATIONS = 20
 FAR_COST = 1e-4  # m^2: full-mode cost above which the grid seeds are tried as well
 NEWTON_COST = 1e-4  # m^2: above it, the residuals' curvature matters (|r| > 1 cm)
 
@@ -920,12 +922,16 @@ def _ascend(c, x, y, box, iterations=200):
     return x, y
 
 
-def _best_ankle_angles(c: Sequence[float], start: tuple[float, float], box) -> tuple[float, float]:
+def _best_ankle_angles(c: Sequence[float], start: tuple[float, float], box,
+                       extra_starts: bool = True) -> tuple[float, float]:
     """(AnklePitch, AnkleRoll) within box maximising trace(C Ry(pitch) Rx(roll)): C = R_t^T F
-    matches the whole rotation, C = e_z (F^T n_t)^T the sole normal only."""
+    matches the whole rotation, C = e_z (F^T n_t)^T the sole normal only. The ascent starts
+    from `start` and, with `extra_starts`, also from the middles of the box's two pitch edges
+    (the trace can have a second local maximum inside the box)."""
     xlo, xhi, ylo, yhi = box
-    starts = [(min(max(start[0], xlo), xhi), min(max(start[1], ylo), yhi)),
-              (xlo, 0.5 * (ylo + yhi)), (xhi, 0.5 * (ylo + yhi))]
+    starts = [(min(max(start[0], xlo), xhi), min(max(start[1], ylo), yhi))]
+    if extra_starts:
+        starts += [(xlo, 0.5 * (ylo + yhi)), (xhi, 0.5 * (ylo + yhi))]
     best, best_value = starts[0], -math.inf
     for x, y in starts:
         x, y = _ascend(c, x, y, box)
@@ -956,11 +962,12 @@ def _ankle_box(g: LegGeometry) -> tuple[float, float, float, float]:
     return (g.lower[4], g.upper[4], g.lower[5], g.upper[5])
 
 
-def _with_best_ankle(g: LegGeometry, t, q, normal_only: bool) -> tuple[float, ...]:
+def _with_best_ankle(g: LegGeometry, t, q, normal_only: bool,
+                     extra_starts: bool = True) -> tuple[float, ...]:
     """q with AnklePitch/Roll replaced by the best orientation match within limits."""
     f = _shank_frame(g, q[0], q[1], q[2] + q[3])
     c = _normal_alignment_matrix(t, f) if normal_only else _rotation_product_transposed(t, f)
-    pitch, roll = _best_ankle_angles(c, _sole_normal_angles(f, t), _ankle_box(g))
+    pitch, roll = _best_ankle_angles(c, _sole_normal_angles(f, t), _ankle_box(g), extra_starts)
     return (q[0], q[1], q[2], q[3], pitch, roll)
 
 
@@ -980,22 +987,23 @@ def _exact_position_angles(g: LegGeometry, t, yaw: float, knee_sign: float):
     return q
 
 
-def _orientation_error_for_yaw(g: LegGeometry, t, yaw: float):
+def _orientation_error_for_yaw(g: LegGeometry, t, yaw: float, extra_starts: bool = True):
     """(orientation error rad, angles) of the best exact-position solution with this
-    HipYawPitch, or (inf, None) when the position cannot be reached exactly with it."""
+    HipYawPitch, or (inf, None) when the position cannot be reached exactly with it
+    (`extra_starts`: see :func:`_best_ankle_angles`)."""
     best = (math.inf, None)
     for knee_sign in (1.0, -1.0) if g.lower[3] < 0.0 else (1.0,):
         q = _exact_position_angles(g, t, yaw, knee_sign)
         if q is None:
             continue
-        q = _with_best_ankle(g, t, q, normal_only=False)
+        q = _with_best_ankle(g, t, q, normal_only=False, extra_starts=extra_starts)
         error = _rotation_angle(t, _forward(g, q))
         if error < best[0]:
             best = (error, q)
     return best
 
 
-def _golden_section(f, lo: float, hi: float, iterations: int = 32):
+def _golden_section(f, lo: float, hi: float, iterations: int = GOLDEN_SECTION_ITERATIONS):
     """(x, f(x)) minimising f on [lo, hi] (f may be inf where infeasible)."""
     ratio = 0.5 * (sqrt(5.0) - 1.0)
     a, b = lo, hi
@@ -1048,7 +1056,9 @@ def _best_exact_position_yaw(g: LegGeometry, t, yaws: Sequence[float], spacing: 
     if best_yaw is None:
         return best
     lo, hi = max(g.lower[0], best_yaw - spacing), min(g.upper[0], best_yaw + spacing)
-    yaw, _ = _golden_section(lambda y: _orientation_error_for_yaw(g, t, y)[0], lo, hi)
+    # Within the bracket the ankle ascent from its first start is enough to compare yaws (two
+    # thirds of the cost); the yaw found is then solved with all three starts.
+    yaw, _ = _golden_section(lambda y: _orientation_error_for_yaw(g, t, y, False)[0], lo, hi)
     return min(_orientation_error_for_yaw(g, t, yaw), best, key=lambda c: c[0])
 
 
