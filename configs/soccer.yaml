@@ -28,7 +28,10 @@ ball_play:
   shot_utility: 1.0
   shot_samples: 7
   shot_post_margin_m: 0.15
-  pass_min_m: 0.8
+  # A teammate 1 m straight ahead of the passer is 0.8 m beyond the ball: with 0.8 here the
+  # perceived distance fell below it and the pass drill's 1 m, 0 deg trial carried the ball
+  # instead (bench pass, tree 455f568). The power table starts at 0.5 m.
+  pass_min_m: 0.6
   pass_max_m: 3.5
   pass_utility: 0.4
   pass_progress_weight: 0.25
