@@ -108,6 +108,12 @@ planning:
     - {x_range: [-0.0476, 0.035], height: 0.09}
   foot_clearance_m: 0.008
   ball_clearance_m: 0.02      # the foot is carried this high over the ball to reach the start
+  # ... or keeps this far beside it, seen from above (foot_clearance_m where it stands, growing
+  # with its way from there): carried on the plan's path with 8 mm to spare, the foot clipped
+  # the ball in 2 of 10 kicks from #1 toward +90 (bench kick, seed 0: 0.35 m at 40 deg, 0.80 m
+  # at 59 deg); with this margin the foot goes sideways first, then forward. Where no route
+  # keeps it (#2 toward +45), they are tried again with foot_clearance_m.
+  ball_margin_m: 0.02
   max_reach_m: 0.35           # balls farther than this from the support sole are refused
   replan_threshold_m: 0.03    # during Lean; once the foot is off the ground the plan holds
   max_ball_speed_mps: 0.6

@@ -107,6 +107,8 @@ class PlanningSpec(Strict):
     support_foot_blocks: list["FootBlock"] = Field(
         min_length=1, description="the support foot's volume the kicking foot must keep out of")
     ball_clearance_m: float = Field(ge=0, description="over the ball when carried past it")
+    ball_margin_m: float = Field(ge=0, description="beside the ball, seen from above, while "
+                                                   "carried to the kick curve's start")
     max_reach_m: float = Field(gt=0, description="balls farther from the support sole are refused")
     foot_clearance_m: float = Field(ge=0, description="between the feet, seen from above")
     replan_threshold_m: float = Field(gt=0, description="ball displacement that triggers it")

@@ -423,3 +423,18 @@ def test_the_sole_swing_lets_the_foot_strike_faster_within_the_joint_speed_limit
     assert np.allclose(plan.sole_on_return_curve(0.0)[:3, :3],
                        plan.sole_on_kick_curve(1.0)[:3, :3], atol=1e-9)
     assert np.allclose(plan.sole_on_raise_curve(0.0)[:3, 2], [0.0, 0.0, 1.0])
+
+
+def test_the_raise_keeps_its_margin_from_the_ball_where_a_route_can(lean, spec):
+    """Between the feet toward +90 the diagonal raise passed the ball with 8 mm to spare and
+    clipped it in execution; the planner prefers a route that keeps ball_margin_m."""
+    planner, posture, plan = _plan_at(lean, spec, (0.154, -0.052), 90.0)
+    home = plan.sole_on_raise_curve(0.0)
+    margin = spec.planning.ball_margin_m
+    assert margin > spec.planning.foot_clearance_m
+    for t in np.linspace(0.0, 1.0, 41):
+        assert not planner._touches_ball(plan, plan.sole_on_raise_curve(float(t)), home, margin)
+    # where no route keeps that margin the plan still stands, with foot_clearance_m (1 cm
+    # nearer, the foot goes over the ball; ahead of the kicking foot toward +45 it cannot)
+    for ball, direction in (((0.144, -0.052), 90.0), ((0.15, -0.10), 45.0)):
+        _plan_at(lean, spec, ball, direction)

@@ -377,14 +377,22 @@ class KickPlanner:
         last = plan.sole_on_kick_curve(1.0)[:3, 3]
         above_home = plan.return_curve(1.0)
         worst = clearance
-        for name, start, end, forward in (("raise", home, first, True), ("return", last, above_home, False)):
+        # On its way to the curve's start the foot keeps ball_margin_m from the ball if some
+        # route can, else foot_clearance_m: the routes are tried with each in turn.
+        raise_margins = sorted({p.ball_margin_m, p.foot_clearance_m}, reverse=True)
+        for name, start, end, forward, margins in (("raise", home, first, True, raise_margins),
+                                                   ("return", last, above_home, False, [None])):
             problem = None
-            for route in self._carry_routes(start, end, plan.ball, plan.kick, plan.support, forward):
-                setattr(plan, f"{name}_curve", route)
-                poses = [getattr(plan, f"sole_on_{name}_curve")(t) for t in ts]
-                problem, _, clearance = self._check_poses(plan, poses, pelvis, joints,
-                                                          on_kick_curve=False,
-                                                          ball_ahead=name == "raise")
+            for margin in margins:
+                for route in self._carry_routes(start, end, plan.ball, plan.kick, plan.support,
+                                                forward):
+                    setattr(plan, f"{name}_curve", route)
+                    poses = [getattr(plan, f"sole_on_{name}_curve")(t) for t in ts]
+                    problem, _, clearance = self._check_poses(plan, poses, pelvis, joints,
+                                                              on_kick_curve=False,
+                                                              ball_margin_m=margin)
+                    if problem is None:
+                        break
                 if problem is None:
                     worst = min(worst, clearance)
                     break
@@ -394,7 +402,7 @@ class KickPlanner:
         return None
 
     def _check_poses(self, plan: KickPlan, poses: list[np.ndarray], pelvis: np.ndarray,
-                     joints: np.ndarray, on_kick_curve: bool, ball_ahead: bool = False,
+                     joints: np.ndarray, on_kick_curve: bool, ball_margin_m: float | None = None,
                      max_tilts_deg: np.ndarray | None = None, anchor: np.ndarray | None = None
                      ) -> tuple[str | None, np.ndarray, float]:
         """(problem or None, the last pelvis, the least clearance) for kicking sole poses: each
@@ -427,20 +435,27 @@ class KickPlanner:
             worst = min(worst, clearance)
             if clearance < p.foot_clearance_m:
                 return f"point {k} brings the feet within {1000 * clearance:.0f} mm", current, worst
-            if ball_ahead and self._touches_ball(plan, reached):
+            if ball_margin_m is not None and self._touches_ball(plan, reached, poses[0],
+                                                                ball_margin_m):
                 return f"point {k} would touch the ball before the kick", current, worst
         return None, current, worst
 
-    def _touches_ball(self, plan: KickPlan, sole: np.ndarray) -> bool:
-        """Whether the kicking foot (sole box, pose in S) comes within the foot clearance of the
-        ball, seen from above, while not `ball_clearance_m` above it."""
+    def _touches_ball(self, plan: KickPlan, sole: np.ndarray, home: np.ndarray,
+                      margin_m: float) -> bool:
+        """Whether the kicking foot (sole box, pose in S) comes near the ball, seen from above,
+        while not `ball_clearance_m` above it. Near means within `foot_clearance_m` where the
+        foot stands (`home`, a sole pose in S), growing with the foot's way from there up to
+        `margin_m`: carried, the foot strays from its path as the robot sways."""
         corners = self.body.soles[plan.kick]
         bottom = np.column_stack([corners, np.zeros(len(corners))])
         lowest = float((bottom @ sole[:3, :3].T)[:, 2].min()) + sole[2, 3]
-        if lowest > 2 * self.ball_radius + self.spec.planning.ball_clearance_m:
+        p = self.spec.planning
+        if lowest > 2 * self.ball_radius + p.ball_clearance_m:
             return False
+        away = float(np.linalg.norm(sole[:2, 3] - home[:2, 3]))
+        margin = min(margin_m, p.foot_clearance_m + away)
         outline = (sole[:2, :2] @ corners.T).T + sole[:2, 3]
-        return -polygon_margin(plan.ball[:2], outline) < self.ball_radius + self.spec.planning.foot_clearance_m
+        return -polygon_margin(plan.ball[:2], outline) < self.ball_radius + margin
 
     def _feet_clearance(self, plan: KickPlan, sole: np.ndarray) -> float:
         """Clearance (m) of the kicking sole (4x4 pose in S) from the support foot's blocks:
