@@ -181,8 +181,6 @@ def test_gait_zmp_plan_stays_inside_the_support_polygon(walk_config, robot_model
         assert _inside_convex_hull(zmp, points, margin=0.005), (zmp, feet)
 
 
-# --- walk to pose on a kinematic model -----------------------------------------------------------
-
 def test_the_zmp_reference_blends_each_ramp_by_minimum_jerk_and_keeps_held_knots():
     from behaviors.stand import minimum_jerk
     from behaviors.walk.gait import RAMP_SAMPLES
@@ -203,6 +201,8 @@ def test_the_zmp_reference_blends_each_ramp_by_minimum_jerk_and_keeps_held_knots
     one_t, one_p = GaitGenerator._smoothed(times[:1], points[:1])
     assert np.array_equal(one_t, times[:1]) and np.array_equal(one_p, points[:1])
 
+
+# --- walk to pose on a kinematic model -----------------------------------------------------------
 
 @pytest.mark.parametrize("start,target", [
     ((0.0, 0.0, 0.0), (2.0, 1.0, 1.5)), ((0.0, 0.0, 0.0), (-1.0, 0.5, 0.0)),

@@ -407,7 +407,8 @@ class KickPlanner:
                      ) -> tuple[str | None, np.ndarray, float]:
         """(problem or None, the last pelvis, the least clearance) for kicking sole poses: each
         must be reachable with the sole tilted at most its limit (`max_tilts_deg`, one per
-        pose; by default the carry limit), and clear of the support foot. On the kick curve
+        pose; by default the carry limit), clear of the support foot and, with
+        `ball_margin_m`, of the ball (:meth:`_touches_ball`). On the kick curve
         the postures' pelvises are kept in the plan and the striking point is the IK's anchor
         (as it is with `anchor`)."""
         p = self.spec.planning
