@@ -27,14 +27,14 @@ from world_model.world_model import WorldModel
 
 @dataclass
 class KeyframeKickOnce(KickDecision):
-    """Prepare (walk to the alignment) and kick once with the keyframe kick; stand after."""
+    """Prepare (walk to the alignment) and kick once with the keyframe kick; stand after.
+    Steps: settle, approach, check, kick."""
 
     spec: KeyframeKickSpec | None = None
     approaches: int = 0  # walks to the aligned pose started
     walk_s: float = 0.0  # time spent walking (s)
     given_up: str | None = None  # why the kick was not done
     kick_foot: str | None = None
-    _state: str = field(default="settle", repr=False)  # settle | approach | check | kick
     _walk_started: float = field(default=0.0, repr=False)
     _stopping: bool = field(default=False, repr=False)  # aligned while walking: stop
     _poses: deque = field(default_factory=deque, repr=False)  # (time s, robot pose in K)

@@ -34,12 +34,14 @@ class KickDecision:
     _seen_since: float | None = field(default=None, repr=False)
     _heading0: float | None = field(default=None, repr=False)
     _steady_since: float | None = field(default=None, repr=False)
+    # each kicker's own steps, from "settle"; "kick" once the kick behavior has been asked for
+    _state: str = field(default="settle", repr=False)
 
     @property
     def kicking(self) -> bool:
-        """The kick behavior has been asked for (each kicker's ``_state`` is then "kick"): from
-        here on the kick is played or refused; before, the decision may still drop it."""
-        return getattr(self, "_state", None) == "kick"
+        """The kick behavior has been asked for: from here on the kick is played or refused;
+        before, the decision may still drop it."""
+        return self._state == "kick"
 
     @property
     def ball_seen_since(self) -> float | None:
@@ -98,13 +100,12 @@ class KickOnce(KickDecision):
     `max_ball_sigma_m`, then kick toward `direction_deg` (robot frame) with `distance_m` and
     `foot`; stand again afterwards. With `reposition` (enabled), a kick refused from here is
     followed by a walk that puts the ball at a ball spot of the kicking foot, a new settle, and
-    the kick again (at most `reposition.attempts` walks)."""
+    the kick again (at most `reposition.attempts` walks). Steps: settle, kick, walk."""
 
     reposition: RepositionSpec | None = None
     walks: list[Reposition] = field(default_factory=list)  # the walks done before kicking
     first_refusal: str | None = None  # why the kick was refused before the first walk
     walk_s: float = 0.0  # time spent walking to ball spots (s)
-    _state: str = field(default="settle", repr=False)  # settle | kick | walk
     _walk_started: float = field(default=0.0, repr=False)
     _kick_foot: str | None = field(default=None, repr=False)
     _walk_target: np.ndarray | None = field(default=None, repr=False)  # a turning walk's (ball frame)
