@@ -9,7 +9,7 @@ import numpy as np
 
 from behaviors.ball_approach import pose_from_waypoint, robot_in_kick_frame
 from behaviors.base import BehaviorManager
-from behaviors.kick.reposition import Reposition, plan_reposition
+from behaviors.kick.reposition import Reposition, for_foot, plan_reposition
 from behaviors.walk.footsteps import wrap_angle
 from configs.keyframe_schema import SteadySpec
 from configs.kick_schema import RepositionSpec
@@ -109,6 +109,7 @@ class KickOnce(KickDecision):
     _walk_started: float = field(default=0.0, repr=False)
     _kick_foot: str | None = field(default=None, repr=False)
     _walk_target: np.ndarray | None = field(default=None, repr=False)  # a turning walk's (ball frame)
+    _long_walked: bool = field(default=False, repr=False)  # a far kick's walk to its spot was made
 
     def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None:
         self._track_heading(world)
@@ -130,8 +131,10 @@ class KickOnce(KickDecision):
             return  # after a walk the body sways for a while: kick from a still stance
         long_walk = self._long_kick_walk(world)
         if long_walk is not None:
-            self.kick_time_s = world.time_s  # the kick was decided: its walk counts in its time
-            self._start_walk(long_walk, world, behaviors)
+            if self.kick_time_s is None:  # the kick was decided: its walk counts in its time
+                self.kick_time_s = world.time_s
+            self._long_walked = True
+            self._start_walk(*long_walk, world, behaviors)
             return
         arguments = {"direction_deg": self._direction_now(), "foot": self._kick_foot or self.foot}
         if self.distance_m is not None:
@@ -160,46 +163,75 @@ class KickOnce(KickDecision):
             return
         if self.first_refusal is None:
             self.first_refusal = refused
-        self._start_walk(walk, world, behaviors)
+        self._start_walk(walk, None, world, behaviors)
 
-    def _long_kick_walk(self, world: WorldModel) -> Reposition | None:
+    def _long_kick_walk(self, world: WorldModel) -> tuple[Reposition, float | None] | None:
         """Before the first request of a kick farther than the flat-sole kick reaches, a walk that
         puts the ball at the far kick's spot (`long_kick.ball_spot`, where the swung sole was
-        optimised; else the direction's).
+        optimised; else the direction's) and the position tolerance of that walk
+        (`spot_tolerance_m`; None: the reposition walk's own).
         Asked more than `within_deg` to a side, the walk also turns round the ball until the
         kick goes `turn_to_deg` to a side (when the spec gives it): across the body the kick
-        cannot swing its sole and goes about 1 m."""
+        cannot swing its sole and goes about 1 m. After such a walk, a ball farther than
+        `spot_tolerance_m` from the spot is walked to again (`_spot_correction`)."""
         long = self.reposition.long_kick if self.reposition is not None else None
-        if (long is None or not self.reposition.enabled or self.walks or self.distance_m is None
+        if (long is None or not self.reposition.enabled or self.distance_m is None
                 or self.distance_m <= long.beyond_m or not world.ball.known
                 or world.ball.speed > self.reposition.max_ball_speed_mps):
             return None
+        if self.walks:
+            return self._spot_correction(world, long)
         direction = self._direction_now()
         if abs(direction) <= long.within_deg:
-            return plan_reposition(self.reposition, world.ball.position, direction,
-                                   self._kick_foot or self.foot, spot_right=long.ball_spot)
+            walk = plan_reposition(self.reposition, world.ball.position, direction,
+                                   self._kick_foot or self.foot, spot_right=long.ball_spot,
+                                   tolerance_m=long.spot_tolerance_m)
+            return None if walk is None else (walk, long.spot_tolerance_m)
         if long.turn_to_deg is None:
             return None
-        return plan_reposition(self.reposition, world.ball.position, direction,
+        walk = plan_reposition(self.reposition, world.ball.position, direction,
                                self._kick_foot or self.foot, max_direction_deg=long.turn_to_deg,
                                spot_right=long.ball_spot)
+        return None if walk is None else (walk, long.spot_tolerance_m)
 
-    def _start_walk(self, walk: Reposition, world: WorldModel, behaviors: BehaviorManager) -> None:
+    def _spot_correction(self, world: WorldModel, long) -> tuple[Reposition, float] | None:
+        """A second walk, keeping the heading the robot has now, when the far kick's walk left
+        the ball farther than `long.spot_tolerance_m` from its spot (the walk stops within
+        it, but its last steps move the robot on by 1 to 4 cm): from 1-2 cm too far ahead the
+        far kick's Kick phase is lengthened for the joints' speed limits and the ball rolls
+        2.0 to 2.3 m instead of 2.8 (configs/kick.yaml)."""
+        tolerance = long.spot_tolerance_m
+        if (tolerance is None or not self._long_walked or self._kick_foot is None
+                or len(self.walks) >= self.reposition.attempts):
+            return None
+        spot = for_foot(long.ball_spot, self._kick_foot)
+        offset = np.asarray(world.ball.position[:2], float) - spot
+        if not tolerance < float(np.hypot(*offset)) <= self.reposition.max_walk_m:
+            return None
+        walk = Reposition(self._kick_foot, spot, np.append(offset, 0.0),
+                          heading_rad=self.turned_rad)
+        return walk, tolerance
+
+    def _start_walk(self, walk: Reposition, tolerance_m: float | None, world: WorldModel,
+                    behaviors: BehaviorManager) -> None:
+        """Walk so that the ball lies at the walk's spot, within `tolerance_m` (None: the
+        reposition walk's own position tolerance)."""
         self.walks.append(walk)
         self._kick_foot = walk.foot
+        settings = dict(self.reposition.walk_to_pose)
+        if tolerance_m is not None:
+            settings["position_tolerance_m"] = tolerance_m
         # The walk is steered by the ball estimate (vision), not by odometry, which drifts
         # by centimetres over a sidestep: the target is the ball at the spot, with the first
         # request's heading, in a frame on the ball (`_pose_from_ball`).
         x, y, theta = walk.pose_from_ball(self.turned_rad)
         if walk.turn_rad == 0.0:
             behaviors.request("walk_to_pose", x=x, y=y, theta=theta,
-                              pose_estimate=self._pose_from_ball,
-                              settings=dict(self.reposition.walk_to_pose))
+                              pose_estimate=self._pose_from_ball, settings=settings)
         else:  # a turn goes round the ball, through the orbit's waypoints
             self._walk_target = np.array([x, y, theta])
             behaviors.request("walk_to_pose", x=0.0, y=0.0, theta=0.0,
-                              pose_estimate=self._pose_from_orbit_waypoint,
-                              settings=dict(self.reposition.walk_to_pose))
+                              pose_estimate=self._pose_from_orbit_waypoint, settings=settings)
         self._walk_started = world.time_s
         self._state = "walk"
 

@@ -213,3 +213,10 @@ reposition:
     within_deg: 10.0
     turn_to_deg: 0.0
     ball_spot: [0.15, -0.05]
+    # One kick each, 2.8 m asked, over a 1 cm grid: 2.4 to 2.9 m within 1 cm of the spot, but
+    # 1.9 to 2.3 m with the ball at x 0.17 to 0.18 (the Kick phase lengthened from 0.16 to
+    # 0.20-0.24 s for the joints' speed limits). The walks of `bench pass` at 3 m (seed 0), 2 cm
+    # tolerance, left it at x 0.163 to 0.188, and the passes stopped 0.4 to 1.0 m short. The
+    # far kick's walks stop within this, and a ball left farther off is walked to again (the
+    # last steps carry the robot on by 1 to 4 cm): 3 m passes 5 of 7, 2 m 7 of 7.
+    spot_tolerance_m: 0.01

@@ -166,6 +166,11 @@ class LongKickSpec(Strict):
     turn_to_deg: float | None = Field(default=None, ge=0, le=90, description=(
         "a far kick asked more than within_deg to a side first turns around the ball until "
         "it goes this far to a side (None: no turn; it is kicked as asked, flat-soled)"))
+    spot_tolerance_m: float | None = Field(default=None, gt=0, description=(
+        "the far kick's distance falls off within centimetres of its spot: a walk that "
+        "keeps the heading stops within this of it, and a ball found farther from it after a "
+        "walk is walked to again while reposition.attempts last (None: the reposition "
+        "walk's tolerance, no second walk)"))
 
     @model_validator(mode="after")
     def _turn_within_the_straight_range(self) -> "LongKickSpec":

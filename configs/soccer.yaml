@@ -40,7 +40,10 @@ ball_play:
   # Walking round the ball before a far pass takes seconds: in the default match (seed 0) an
   # opponent walked into the line meanwhile and the pass hit it.
   blocked_m: 0.2
-  dribble_utility: 0.2            # below a 3 m sideways pass (0.25): passes are preferred
+  # Below a 3 m sideways pass: 0.4 - 0.05 * 3.0 - 0.25 * 0.2 = 0.20 with the ball 0.2 m ahead
+  # of the passer (the pass goes 0.2 m back); with 0.2 here the carry won by 3e-4 (bench pass,
+  # 3 m at +-90 deg). Passes are preferred.
+  dribble_utility: 0.18
   # A carry rolls about as far as the flat-sole kick goes (1.65 m): the keyframe kick has one
   # power and its carries roll 2.6 m toward the goal; with 0.8 m the omni team lost 0-4 over
   # `bench match --half-duration 120` (10 matches), with 1.6 m (and far kicks walked to their

@@ -160,7 +160,8 @@ def test_a_far_kick_walks_to_its_ball_spot_first(spec):
 
     def walk(distance_m, direction_deg):
         decision = KickOnce(direction_deg, distance_m, "auto", 0.4, 0.02, reposition=spec.reposition)
-        return decision._long_kick_walk(world)
+        planned = decision._long_kick_walk(world)
+        return None if planned is None else planned[0]
 
     far = walk(long.beyond_m + 0.5, 0.0)
     assert far is not None and far.turn_rad == 0.0
@@ -181,6 +182,39 @@ def test_a_far_kick_walks_to_its_ball_spot_first(spec):
                         reposition=spec_without_turn.reposition)
     assert decision._long_kick_walk(world) is None
     assert walk(None, 0.0) is None
+
+
+def test_a_far_kick_left_off_its_spot_walks_again_keeping_its_heading(spec):
+    """After the far kick's walk, a ball more than `spot_tolerance_m` from its spot is walked
+    to again (within that tolerance, the turned heading kept), while attempts last; a ball
+    within the tolerance is kicked from where it is."""
+    from types import SimpleNamespace
+
+    from agent.kick_decision import KickOnce
+    from behaviors.ball_approach import robot_in_kick_frame
+    from behaviors.kick.reposition import Reposition
+
+    long = spec.reposition.long_kick
+    tolerance = long.spot_tolerance_m
+    spot = np.array(long.ball_spot)  # the right foot's
+    turned = math.radians(25.0)
+
+    def after_one_walk(ball_xy, walks=1):
+        decision = KickOnce(0.0, long.beyond_m + 0.5, "auto", 0.4, 0.02, reposition=spec.reposition)
+        decision.walks = [Reposition("right", spot, np.zeros(3))] * walks
+        decision._kick_foot, decision._long_walked, decision.turned_rad = "right", True, turned
+        world = SimpleNamespace(ball=SimpleNamespace(known=True, speed=0.0,
+                                                     position=np.array([*ball_xy, 0.042])))
+        return decision._long_kick_walk(world)
+
+    off = spot + [1.5 * tolerance, 0.0]
+    walk, walk_tolerance = after_one_walk(off)
+    assert walk_tolerance == tolerance and walk.foot == "right" and walk.turn_rad == 0.0
+    assert np.allclose(walk.walk[:2], off - spot)
+    # the target puts the ball at the spot with the heading the robot has now
+    assert np.allclose(walk.pose_from_ball(turned), robot_in_kick_frame(spot, turned))
+    assert after_one_walk(spot + [0.5 * tolerance, 0.0]) is None
+    assert after_one_walk(off, walks=spec.reposition.attempts) is None
 
 
 def test_a_given_spot_is_the_right_foots_and_mirrored_for_the_left(spec):

@@ -37,6 +37,9 @@ class Reposition:
     ball_spot: np.ndarray
     walk: np.ndarray
     turn_rad: float = 0.0
+    # the heading a walk without a turn keeps (rad, in the frame of the first kick request;
+    # None: that request's): a second walk after a turn round the ball keeps the turned one
+    heading_rad: float | None = None
 
     @property
     def distance_m(self) -> float:
@@ -47,8 +50,11 @@ class Reposition:
         whose x axis is the heading of the first kick request, such that the ball then lies at
         the spot. Without a turn the target keeps that heading; with one, it turns by
         `turn_rad` from the robot's heading now (`heading_rad`, in the same frame)."""
-        if self.turn_rad == 0.0:
+        if self.turn_rad == 0.0 and self.heading_rad is None:
             return float(-self.ball_spot[0]), float(-self.ball_spot[1]), 0.0
+        if self.turn_rad == 0.0:
+            x, y, theta = robot_in_kick_frame(self.ball_spot, self.heading_rad)
+            return float(x), float(y), float(theta)
         x, y, theta = robot_in_kick_frame(self.ball_spot, heading_rad + self.turn_rad)
         return float(x), float(y), float(theta)
 
@@ -76,7 +82,8 @@ def ball_spot(spec: RepositionSpec, direction_deg: float, foot: str) -> np.ndarr
 
 def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg: float,
                     foot: str = "auto", max_direction_deg: float | None = None,
-                    spot_right: tuple[float, float] | None = None) -> Reposition | None:
+                    spot_right: tuple[float, float] | None = None,
+                    tolerance_m: float | None = None) -> Reposition | None:
     """The shortest walk that puts the ball (robot frame, m) at a kicking foot's spot, keeping
     the heading; with `foot` 'auto' either foot may kick, but only for kicks at least
     `min_inward_deg` toward its support foot. A kick more than `max_direction_deg` to a side
@@ -84,8 +91,9 @@ def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg:
     `max_direction_deg`. None when no foot may, when the walk would be longer than
     `max_walk_m` (`max_turn_walk_m` when it turns), or shorter than the walk's position
     tolerance (the ball is already at a spot: walking cannot help). `max_direction_deg`
-    replaces the spec's (a far kick turns until it goes nearly straight) and `spot_right` (the
-    right foot's, mirrored for the left) the direction's ball spot."""
+    replaces the spec's (a far kick turns until it goes nearly straight), `spot_right` (the
+    right foot's, mirrored for the left) the direction's ball spot and `tolerance_m` the
+    walk's position tolerance."""
     if not math.isfinite(direction_deg):
         raise ValueError(f"direction_deg must be a finite number, got {direction_deg!r}")
     max_direction_deg = spec.max_direction_deg if max_direction_deg is None else max_direction_deg
@@ -110,7 +118,7 @@ def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg:
     if not options:
         return None
     best = min(options, key=lambda r: r.distance_m)
-    shortest = spec.position_tolerance_m or 0.0
+    shortest = (spec.position_tolerance_m if tolerance_m is None else tolerance_m) or 0.0
     if best.turn_rad == 0.0 and not shortest <= best.distance_m <= spec.max_walk_m:
         return None
     if best.distance_m > (spec.max_turn_walk_m if best.turn_rad else spec.max_walk_m):
