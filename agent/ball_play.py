@@ -33,8 +33,13 @@ class Option:
 
 
 def line_clear(s: Situation, a, b, clearance_m: float) -> bool:
-    """Whether no opponent (as this player sees them) is within `clearance_m` of segment a-b."""
-    return all(segment_distance(o, a, b) >= clearance_m for o in s.opponents)
+    """Whether no opponent (as this player sees them) is within `clearance_m` of segment a-b
+    (field frame, m) where it is ahead of `a`: the ball rolls from a toward b, and an opponent
+    behind it is not in its way (in the default match, seed 0, a pass was dropped for an
+    opponent 0.2 m behind the ball)."""
+    a, b = np.asarray(a, float)[:2], np.asarray(b, float)[:2]
+    return all(float(np.dot(np.asarray(o, float)[:2] - a, b - a)) < 0.0
+               or segment_distance(o, a, b) >= clearance_m for o in s.opponents)
 
 
 def _open(s: Situation, a, b, spec: BallPlaySpec) -> bool:

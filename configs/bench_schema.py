@@ -70,6 +70,7 @@ class KickBenchSpec(Strict):
     trial: TrialSpec
     power: PowerBenchSpec
     path_ball_m: tuple[float, float]
+    path_trials: int = Field(ge=1, description="kicks per curve in bench path")
     compare: CompareKicksSpec
 
     @model_validator(mode="after")

@@ -53,8 +53,11 @@ power:
   sweep_durations_s: [0.14, 0.18, 0.22, 0.26, 0.32, 0.4, 0.5, 0.65, 0.85, 1.1]
   tolerance: 0.2
 
-# bench path (Fig. 5): the ball of the forward kick whose curves are compared.
+# bench path (Fig. 5): the ball of the forward kick whose curves are compared, and the kicks
+# per curve (seeded sensor noise). One kick per curve is not a measurement: with seed 0 the
+# cubic curve's RMS error was 9.0 mm, with seed 1 4.1 mm (linear 1.9 and 4.2 mm).
 path_ball_m: [0.15, -0.05]
+path_trials: 6
 
 # bench compare-kicks (issue 6): the robot stands with the ball 0.20 m ahead, between its feet;
 # both kickers kick toward each direction in the same trials (same ball jitter and seeds).

@@ -6,7 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from agent.ball_play import DRIBBLE, PASS, SHOT, choose, kick_direction_deg, pass_options, shot_option
+from agent.ball_play import (DRIBBLE, PASS, SHOT, choose, kick_direction_deg, line_clear,
+                             pass_options, shot_option)
 from agent.roles import (ACTIVE, GOALKEEPER, SUPPORTER, active_player, goalkeeper_target,
                          role_of, supporter_target, time_to_ball)
 from agent.situation import Mate, Situation, segment_distance
@@ -112,6 +113,19 @@ def test_passes_go_forward_to_open_teammates(spec):
     assert pass_options(blocked, b) == []
     assert choose(blocked, b)[0].kind == DRIBBLE
     assert pass_options(situation(ball=(0.0, 0.0), mates=[mate(3, (1.5, 1.0), fallen=True)]), b) == []
+
+
+def test_an_opponent_behind_the_ball_does_not_block_its_line(spec):
+    b = spec.ball_play
+    receiver = mate(3, (2.0, 0.0))
+    close = 0.5 * b.open_m
+    behind = situation(ball=(0.0, 0.0), mates=[receiver], opponents=[(-close, 0.0)])
+    assert line_clear(behind, behind.ball, receiver.xy, b.open_m)
+    assert [o.receiver for o in pass_options(behind, b)] == [3]
+    for in_the_way in ((close, 0.0), (0.0, close), (1.0, close)):  # ahead of or beside the ball
+        s = situation(ball=(0.0, 0.0), mates=[receiver], opponents=[in_the_way])
+        assert not line_clear(s, s.ball, receiver.xy, b.open_m), in_the_way
+        assert pass_options(s, b) == []
 
 
 def test_the_kick_direction_is_the_targets_bearing_from_the_ball_in_the_robot_frame():

@@ -438,3 +438,18 @@ def test_the_raise_keeps_its_margin_from_the_ball_where_a_route_can(lean, spec):
     # nearer, the foot goes over the ball; ahead of the kicking foot toward +45 it cannot)
     for ball, direction in (((0.144, -0.052), 90.0), ((0.15, -0.10), 45.0)):
         _plan_at(lean, spec, ball, direction)
+
+
+def test_bench_path_pools_the_kicks_samples_into_one_rms():
+    from sim.benchmarks.path import tracking_errors_mm
+
+    planned = np.zeros((4, 3))
+    off_1mm, off_3mm = planned + [0.001, 0.0, 0.0], planned + [0.0, 0.0, 0.003]
+    kicks = [{"planned_m": planned, "executed_m": off_1mm},
+             {"planned_m": planned, "executed_m": off_3mm},
+             {"planned_m": [], "executed_m": []}]  # refused: no samples
+    errors = tracking_errors_mm(kicks)
+    assert errors["rms_by_kick"] == [1.0, 3.0]
+    assert errors["rms"] == pytest.approx(math.sqrt((1.0 + 9.0) / 2), abs=0.01)
+    assert errors["max"] == pytest.approx(3.0)
+    assert tracking_errors_mm(kicks[2:]) == {}

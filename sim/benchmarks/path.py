@@ -1,13 +1,16 @@
 """`bench path`: the paper's Fig. 5, the Path Planning module's curves planned and executed.
 
-A linear, a quadratic and a cubic curve for the same forward kick, each executed by the robot
-standing freely on its support foot (no fixed base). The executed path of the striking point is
+A linear, a quadratic and a cubic curve for the same forward kick, each executed
+`path_trials` times (configs/kick_bench.yaml; seeded sensor noise) by the robot standing
+freely on its support foot (no fixed base). The executed path of the striking point is
 the simulator's ground truth, in the support sole frame, compared cycle by cycle with the
-planned point for that instant.
+planned point for that instant; the RMS is over every kick's samples pooled. The plot shows
+each curve's first kick.
 """
 from __future__ import annotations
 
 import argparse
+from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
@@ -15,9 +18,10 @@ import numpy as np
 from configs import CONFIG_DIR, load
 from configs.bench_schema import KickBenchSpec
 from configs.kick_schema import KickSpec
-from sim.benchmarks.kick import BENCH_CONFIG
-from sim.commands.common import add_common, write_json
+from sim.benchmarks.kick import BENCH_CONFIG, trial_seed
+from sim.commands.common import add_common, positive_int, write_json
 from sim.kick_trial import KickTrial, run_kick_trial, write_kick_params
+from sim.parallel import run_many
 
 CURVES = ("linear", "quadratic", "cubic")
 
@@ -25,6 +29,7 @@ CURVES = ("linear", "quadratic", "cubic")
 def add_parser(subparsers) -> argparse.ArgumentParser:
     parser = subparsers.add_parser("path", help="Fig. 5: planned and executed foot paths",
                                    description=__doc__)
+    parser.add_argument("--workers", type=positive_int, default=2)
     add_common(parser, gui=False, plot=True)
     return parser
 
@@ -43,30 +48,57 @@ def executed_vs_planned(result: dict) -> tuple[np.ndarray, np.ndarray]:
     return np.array(planned), np.array(executed)
 
 
+def run_path_job(job: dict) -> dict:
+    """One traced kick (KickTrial fields): its planned and executed striking points (m)."""
+    result = run_kick_trial(KickTrial(**job), trace=True)
+    planned, executed = executed_vs_planned(result) if result["kicked"] else ([], [])
+    return {"kicked": result["kicked"], "reason": result["reason"],
+            "direction_deg": result["resulting_direction_deg"],
+            "planned_m": np.asarray(planned).tolist(), "executed_m": np.asarray(executed).tolist()}
+
+
+def tracking_errors_mm(kicks: list[dict]) -> dict:
+    """RMS over all the kicks' samples pooled, the largest sample and each kick's RMS (mm)."""
+    per_kick = [1000.0 * np.linalg.norm(np.subtract(k["planned_m"], k["executed_m"]), axis=1)
+                for k in kicks if len(k["planned_m"])]
+    if not per_kick:
+        return {}
+    pooled = np.concatenate(per_kick)
+    return {"rms": round(float(np.sqrt(np.mean(pooled ** 2))), 2),
+            "max": round(float(pooled.max()), 2),
+            "rms_by_kick": [round(float(np.sqrt(np.mean(e ** 2))), 2) for e in per_kick]}
+
+
 def run(args: argparse.Namespace) -> int:
     base = load(KickSpec, CONFIG_DIR / "kick.yaml")
-    ball = load(KickBenchSpec, BENCH_CONFIG).path_ball_m
-    summary, curves = {"rms_tracking_error_mm": {}, "max_tracking_error_mm": {}}, {}
+    bench = load(KickBenchSpec, BENCH_CONFIG)
+    jobs = []
     for k, curve in enumerate(CURVES):
         params = write_kick_params(base.model_copy(update={"curve": curve}))
-        result = run_kick_trial(KickTrial(ball_xy=ball, direction_deg=0.0, foot="right",
-                                          seed=args.seed + k, params_path=params), trace=True)
-        planned, executed = executed_vs_planned(result)
-        if len(planned) == 0:
-            print(f"{curve}: not kicked ({result['reason']})")
-            continue
-        error = 1000.0 * np.linalg.norm(planned - executed, axis=1)
-        summary["rms_tracking_error_mm"][curve] = round(float(np.sqrt(np.mean(error ** 2))), 2)
-        summary["max_tracking_error_mm"][curve] = round(float(error.max()), 2)
-        curves[curve] = {"planned_m": planned.tolist(), "executed_m": executed.tolist(),
-                         "kicked": result["kicked"], "direction_deg": result["resulting_direction_deg"]}
+        jobs += [asdict(KickTrial(ball_xy=bench.path_ball_m, direction_deg=0.0, foot="right",
+                                  seed=trial_seed(args.seed, k, i), params_path=params))
+                 for i in range(bench.path_trials)]
+    results = run_many(run_path_job, jobs, args.workers, progress="kicks")
+    summary = {"rms_tracking_error_mm": {}, "max_tracking_error_mm": {},
+               "rms_by_kick_mm": {}, "kicks_per_curve": bench.path_trials}
+    curves = {}
     print("Fig. 5: striking point, planned vs executed (support sole frame), the robot free")
-    print(f"{'curve':>10}  {'rms (mm)':>8}  {'max (mm)':>8}")
-    for curve in curves:
-        print(f"{curve:>10}  {summary['rms_tracking_error_mm'][curve]:>8.2f}  "
-              f"{summary['max_tracking_error_mm'][curve]:>8.2f}")
+    print(f"{'curve':>10}  {'kicked':>6}  {'rms (mm)':>8}  {'max (mm)':>8}  rms of each kick (mm)")
+    for k, curve in enumerate(CURVES):
+        kicks = results[k * bench.path_trials:(k + 1) * bench.path_trials]
+        errors = tracking_errors_mm(kicks)
+        kicked = sum(bool(kick["kicked"]) for kick in kicks)
+        if not errors:
+            print(f"{curve:>10}  {kicked:>6}  not kicked ({kicks[0]['reason']})")
+            continue
+        summary["rms_tracking_error_mm"][curve] = errors["rms"]
+        summary["max_tracking_error_mm"][curve] = errors["max"]
+        summary["rms_by_kick_mm"][curve] = errors["rms_by_kick"]
+        curves[curve] = {"kicks": kicks}
+        print(f"{curve:>10}  {kicked:>6}  {errors['rms']:>8.2f}  {errors['max']:>8.2f}  "
+              + " ".join(f"{e:.1f}" for e in errors["rms_by_kick"]))
     if args.plot:
-        plot(curves, args.plot)
+        plot({c: next(k for k in d["kicks"] if k["planned_m"]) for c, d in curves.items()}, args.plot)
     write_json(args.json, {"benchmark": "path", "seed": args.seed, "summary": summary,
                            "curves": curves})
     return 0
