@@ -10,7 +10,7 @@ ball is active, number 1 keeps goal, the others support) and
   omnidirectional kick toward the target from wherever it stands (`agent.kick_decision`), or,
   in a keyframe team, after walking around the ball to the keyframe kick's alignment
   (`agent.keyframe_kick_decision`); a pass not kicked yet is dropped when an opponent comes
-  within `blocked_m` of its line;
+  within `blocked_m` of its line (but not for one at the ball, within `contest_m` of it);
 * the goalkeeper and the supporters walk to their places (field pose from the localisation);
   while a teammate says it is passing, the supporters stand where they are (the pass is
   aimed there).
@@ -271,13 +271,30 @@ class SoccerDecision:
             record.kicked = bool(over and self._sub_kicked(behaviors))
             self._state, self._sub = "play", None
 
+    def fell(self, world: WorldModel, behaviors: BehaviorManager) -> None:
+        """Called by FallGuard when this player falls: a kick in progress is over (a walk
+        toward its ball spot would never finish, and the ball will have moved by the time the
+        player is up); played if the kick behavior had been asked for and not refused. Before
+        this, a shot stood 30 s with the player up and the ball 1.4 m away (default match,
+        seed 0, tree 729f1fd: none of its 6 shots kicked)."""
+        if self._state != "kick":
+            return
+        record = self.kicks[-1]
+        record.finished_s = world.time_s
+        record.kicked = bool(self._sub.kicking and self._sub_kicked(behaviors))
+        if not record.kicked:
+            record.dropped = "the player fell"
+        self._state, self._sub = "play", None
+
     def _pass_blocked(self) -> bool:
         """A pass not kicked yet whose line from the ball to its target an opponent has come
-        within `blocked_m` of (as this player sees them now)."""
+        within `blocked_m` of (as this player sees them now), not counting opponents within
+        `contest_m` of the ball: they contest it, and a carry instead would go into them."""
         record, s = self.kicks[-1], self._situation
         if record.kind != "pass" or self._sub.kicking or s is None or s.ball is None:
             return False
-        return not line_clear(s, s.ball, record.target, self.spec.ball_play.blocked_m)
+        b = self.spec.ball_play
+        return not line_clear(s, s.ball, record.target, b.blocked_m, ignore_within_m=b.contest_m)
 
     def _sub_kicked(self, behaviors: BehaviorManager) -> bool:
         """Whether the kick was played (not refused, not given up)."""

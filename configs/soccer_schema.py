@@ -55,6 +55,8 @@ class BallPlaySpec(Strict):
     blocked_m: float = Field(gt=0, description="a pass decided but not yet kicked is dropped "
                              "when an opponent comes this near its line (below open_m: the "
                              "estimates' jitter does not drop it)")
+    contest_m: float = Field(ge=0, description="... except by an opponent this near the ball: "
+                             "it contests the ball, and dropping the pass leaves a carry into it")
     dribble_utility: float
     dribble_distance_m: float = Field(gt=0)
     kick_power_margin: float = Field(gt=0, description="passes are kicked this factor farther "

@@ -126,6 +126,10 @@ def test_an_opponent_behind_the_ball_does_not_block_its_line(spec):
         s = situation(ball=(0.0, 0.0), mates=[receiver], opponents=[in_the_way])
         assert not line_clear(s, s.ball, receiver.xy, b.open_m), in_the_way
         assert pass_options(s, b) == []
+    at_the_ball = situation(ball=(0.0, 0.0), mates=[receiver], opponents=[(0.1, 0.05)])
+    assert not line_clear(at_the_ball, at_the_ball.ball, receiver.xy, b.blocked_m)
+    assert line_clear(at_the_ball, at_the_ball.ball, receiver.xy, b.blocked_m,
+                      ignore_within_m=b.contest_m)
 
 
 def test_the_kick_direction_is_the_targets_bearing_from_the_ball_in_the_robot_frame():
@@ -189,3 +193,30 @@ def test_a_pass_not_kicked_yet_is_dropped_when_an_opponent_walks_into_its_line(s
         assert (decision._state == "play" and requests == ["stand"]) == dropped
     with pytest.raises(ValueError, match="blocked_m"):
         spec.ball_play.model_validate({**spec.ball_play.model_dump(), "blocked_m": 0.5})
+
+
+def test_a_fall_ends_the_kick_in_progress(spec):
+    """FallGuard tells the decision of a fall: a kick not yet asked for (still walking to its
+    ball spot) is dropped, one asked for and not refused was played; either way the player
+    plays again once up, not waiting out give_up_s."""
+    from types import SimpleNamespace
+
+    from agent.soccer_decision import KickRecord, SoccerDecision
+    from behaviors.walk.library import FallGuard
+
+    world = SimpleNamespace(time_s=20.0)
+    kick_log = SimpleNamespace(refused=None)
+    behaviors = SimpleNamespace(behaviors={"kick": SimpleNamespace(log=kick_log)},
+                                current_name="walk_to_pose", request=lambda name, **kw: None)
+    for kicking, played in ((False, False), (True, True)):
+        decision = SoccerDecision(spec, 3, (0.0, 0.0, 0.0))
+        decision.kicks.append(KickRecord(10.0, "shot", (4.5, 0.0), None, 2.8, 0.0, "shot"))
+        decision._state = "kick"
+        decision._sub = SimpleNamespace(kicking=kicking)
+        guard = FallGuard(decision)
+        guard.detector = SimpleNamespace(update=lambda world: None, falling=True)
+        guard.decide(world, behaviors)
+        record = decision.kicks[-1]
+        assert guard.state == "falling" and decision._state == "play" and decision._sub is None
+        assert record.finished_s == 20.0 and record.kicked is played
+        assert (record.dropped == "the player fell") is not played

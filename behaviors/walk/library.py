@@ -60,7 +60,9 @@ def locomotion_behaviors(config, robot_model: RobotModel, world=None,
 
 
 class FallGuard:
-    """Decision wrapper: fall -> getup -> stand reflexes around an inner decision."""
+    """Decision wrapper: fall -> getup -> stand reflexes around an inner decision. An inner
+    decision with a `fell()` method is told when a fall takes its behaviors over (what it was
+    doing, e.g. a walk toward a ball spot, will not finish)."""
 
     def __init__(self, inner, fall_spec=None) -> None:
         from behaviors.fall import FallDetector
@@ -86,6 +88,9 @@ class FallGuard:
         if self.state == "normal":
             if self.detector.falling:
                 self.state, self.falls = "falling", self.falls + 1
+                fell = getattr(self.inner, "fell", None)
+                if fell is not None:
+                    fell(world, behaviors)
             else:
                 self.inner.decide(world, behaviors)
                 return
