@@ -41,7 +41,11 @@ phases:
   raise_hold_s: 0.06    # ... and hold it there: the servos lag, and without the hold the Kick
                         # phase started with the foot 12 mm below the curve (bench path, cubic)
   return_s: 0.6        # back above its place, not touching the ground
-  unraise_s: 0.9        # foot down, CoM back between the feet
+  # foot down, CoM back between the feet. All 3 falls of `bench kick` (seed 0, 150 kicks,
+  # each after a walk) came 0.5 s into an UnRaise of 0.9 s: the body leaning 3-7 deg toward
+  # the foot in the air, the foot landed and the robot toppled over the support foot's outer
+  # edge. With 1.3 s: 1 fall (#3 at +45), the kicks themselves the same.
+  unraise_s: 1.3
   unraise_foot_share: 0.45  # the foot goes down first; the CoM moves only once it is down
   lift_height_m: 0.04
   pelvis_height_m: 0.21 # above the support sole in single support (stand: 0.229): more reach
