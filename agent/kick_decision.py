@@ -12,7 +12,7 @@ from behaviors.base import BehaviorManager
 from behaviors.kick.reposition import Reposition, for_foot, plan_reposition
 from behaviors.walk.footsteps import wrap_angle
 from configs.keyframe_schema import SteadySpec
-from configs.kick_schema import RepositionSpec
+from configs.kick_schema import LongKickSpec, RepositionSpec
 from world_model.world_model import WorldModel
 
 
@@ -194,7 +194,8 @@ class KickOnce(KickDecision):
                                spot_right=long.ball_spot)
         return None if walk is None else (walk, long.spot_tolerance_m)
 
-    def _spot_correction(self, world: WorldModel, long) -> tuple[Reposition, float] | None:
+    def _spot_correction(self, world: WorldModel, long: LongKickSpec
+                         ) -> tuple[Reposition, float] | None:
         """A second walk, keeping the heading the robot has now, when the far kick's walk left
         the ball farther than `long.spot_tolerance_m` from its spot (the walk stops within
         it, but its last steps move the robot on by 1 to 4 cm): from 1-2 cm too far ahead the

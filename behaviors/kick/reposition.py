@@ -48,8 +48,9 @@ class Reposition:
     def pose_from_ball(self, heading_rad: float = 0.0) -> tuple[float, float, float]:
         """The walk's target: the robot's pose (x, y m, theta rad) in a frame at the ball
         whose x axis is the heading of the first kick request, such that the ball then lies at
-        the spot. Without a turn the target keeps that heading; with one, it turns by
-        `turn_rad` from the robot's heading now (`heading_rad`, in the same frame)."""
+        the spot. Without a turn the target keeps that heading (or the walk's own
+        `self.heading_rad`, when it has one); with one, it turns by `turn_rad` from the
+        robot's heading now (`heading_rad`, in the same frame)."""
         if self.turn_rad == 0.0 and self.heading_rad is None:
             return float(-self.ball_spot[0]), float(-self.ball_spot[1]), 0.0
         if self.turn_rad == 0.0:

@@ -61,8 +61,8 @@ def locomotion_behaviors(config, robot_model: RobotModel, world=None,
 
 class FallGuard:
     """Decision wrapper: fall -> getup -> stand reflexes around an inner decision. An inner
-    decision with a `fell()` method is told when a fall takes its behaviors over (what it was
-    doing, e.g. a walk toward a ball spot, will not finish)."""
+    decision with a `fell(world, behaviors)` method is told when a fall takes its behaviors
+    over (what it was doing, e.g. a walk toward a ball spot, will not finish)."""
 
     def __init__(self, inner, fall_spec=None) -> None:
         from behaviors.fall import FallDetector
