@@ -172,27 +172,30 @@ class KickOnce(KickDecision):
         (`spot_tolerance_m`; None: the reposition walk's own).
         Asked more than `within_deg` to a side, the walk also turns round the ball until the
         kick goes `turn_to_deg` to a side (when the spec gives it): across the body the kick
-        cannot swing its sole and goes about 1 m. After such a walk, a ball farther than
-        `spot_tolerance_m` from the spot is walked to again (`_spot_correction`)."""
+        cannot swing its sole and goes about 1 m. A kick asked farther than
+        `spot_tolerance_beyond_m` walks within `spot_tolerance_m` of the spot, and after its
+        walk a ball farther than that from the spot is walked to again (`_spot_correction`)."""
         long = self.reposition.long_kick if self.reposition is not None else None
         if (long is None or not self.reposition.enabled or self.distance_m is None
                 or self.distance_m <= long.beyond_m or not world.ball.known
                 or world.ball.speed > self.reposition.max_ball_speed_mps):
             return None
+        tolerance = (long.spot_tolerance_m if self.distance_m > long.spot_tolerance_beyond_m
+                     else None)
         if self.walks:
-            return self._spot_correction(world, long)
+            return None if tolerance is None else self._spot_correction(world, long)
         direction = self._direction_now()
         if abs(direction) <= long.within_deg:
             walk = plan_reposition(self.reposition, world.ball.position, direction,
                                    self._kick_foot or self.foot, spot_right=long.ball_spot,
-                                   tolerance_m=long.spot_tolerance_m)
-            return None if walk is None else (walk, long.spot_tolerance_m)
+                                   tolerance_m=tolerance)
+            return None if walk is None else (walk, tolerance)
         if long.turn_to_deg is None:
             return None
         walk = plan_reposition(self.reposition, world.ball.position, direction,
                                self._kick_foot or self.foot, max_direction_deg=long.turn_to_deg,
                                spot_right=long.ball_spot)
-        return None if walk is None else (walk, long.spot_tolerance_m)
+        return None if walk is None else (walk, tolerance)
 
     def _spot_correction(self, world: WorldModel, long: LongKickSpec
                          ) -> tuple[Reposition, float] | None:

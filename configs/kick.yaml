@@ -222,5 +222,8 @@ reposition:
     # 0.20-0.24 s for the joints' speed limits). The walks of `bench pass` at 3 m (seed 0), 2 cm
     # tolerance, left it at x 0.163 to 0.188, and the passes stopped 0.4 to 1.0 m short. The
     # far kick's walks stop within this, and a ball left farther off is walked to again (the
-    # last steps carry the robot on by 1 to 4 cm): 3 m passes 5 of 7, 2 m 7 of 7.
+    # last steps carry the robot on by 1 to 4 cm): 3 m passes 5 of 7, 2 m 7 of 7. Only for
+    # kicks asked beyond spot_tolerance_beyond_m: the 2 m passes (1.98 to 2.2 m asked) went 7 of
+    # 7 with the 2 cm walk too, and the 1 cm walks took them 9 to 14 s instead of 6 to 11.
     spot_tolerance_m: 0.01
+    spot_tolerance_beyond_m: 2.4

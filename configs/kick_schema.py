@@ -171,6 +171,9 @@ class LongKickSpec(Strict):
         "keeps the heading stops within this of it, and a ball found farther from it after a "
         "walk is walked to again while reposition.attempts last (None: the reposition "
         "walk's tolerance, no second walk)"))
+    spot_tolerance_beyond_m: float = Field(default=0.0, ge=0, description=(
+        "spot_tolerance_m holds for kicks asked farther than this (m); nearer far kicks walk "
+        "with the reposition walk's tolerance and once"))
 
     @model_validator(mode="after")
     def _turn_within_the_straight_range(self) -> "LongKickSpec":

@@ -186,8 +186,9 @@ def test_a_far_kick_walks_to_its_ball_spot_first(spec):
 
 def test_a_far_kick_left_off_its_spot_walks_again_keeping_its_heading(spec):
     """After the far kick's walk, a ball more than `spot_tolerance_m` from its spot is walked
-    to again (within that tolerance, the turned heading kept), while attempts last; a ball
-    within the tolerance is kicked from where it is."""
+    to again (within that tolerance, the turned heading kept), while attempts last, for kicks
+    asked beyond `spot_tolerance_beyond_m`; a ball within the tolerance is kicked from where
+    it is."""
     from types import SimpleNamespace
 
     from agent.kick_decision import KickOnce
@@ -199,8 +200,8 @@ def test_a_far_kick_left_off_its_spot_walks_again_keeping_its_heading(spec):
     spot = np.array(long.ball_spot)  # the right foot's
     turned = math.radians(25.0)
 
-    def after_one_walk(ball_xy, walks=1):
-        decision = KickOnce(0.0, long.beyond_m + 0.5, "auto", 0.4, 0.02, reposition=spec.reposition)
+    def after_one_walk(ball_xy, walks=1, distance_m=long.spot_tolerance_beyond_m + 0.1):
+        decision = KickOnce(0.0, distance_m, "auto", 0.4, 0.02, reposition=spec.reposition)
         decision.walks = [Reposition("right", spot, np.zeros(3))] * walks
         decision._kick_foot, decision._long_walked, decision.turned_rad = "right", True, turned
         world = SimpleNamespace(ball=SimpleNamespace(known=True, speed=0.0,
@@ -215,6 +216,9 @@ def test_a_far_kick_left_off_its_spot_walks_again_keeping_its_heading(spec):
     assert np.allclose(walk.pose_from_ball(turned), robot_in_kick_frame(spot, turned))
     assert after_one_walk(spot + [0.5 * tolerance, 0.0]) is None
     assert after_one_walk(off, walks=spec.reposition.attempts) is None
+    # a far kick asked nearer than spot_tolerance_beyond_m walks once, with the usual tolerance
+    nearer = 0.5 * (long.beyond_m + long.spot_tolerance_beyond_m)
+    assert long.beyond_m < nearer and after_one_walk(off, distance_m=nearer) is None
 
 
 def test_a_given_spot_is_the_right_foots_and_mirrored_for_the_left(spec):
