@@ -32,18 +32,21 @@ class Option:
         return f"{self.kind}{who} ({self.utility:.2f}{', ' + self.note if self.note else ''})"
 
 
-def line_clear(s: Situation, a, b, clearance_m: float, ignore_within_m: float = 0.0) -> bool:
+def line_clear(s: Situation, a, b, clearance_m: float, near_m: float = 0.0,
+               near_clearance_m: float = 0.0) -> bool:
     """Whether no opponent (as this player sees them) is within `clearance_m` of segment a-b
     (field frame, m) where it is ahead of `a`: the ball rolls from a toward b, and an opponent
-    behind it is not in its way (in the default match, seed 0, a pass was dropped for an
-    opponent 0.2 m behind the ball). Opponents within `ignore_within_m` of a are not counted."""
+    whose centre is behind it is not in its way (in the default match, seed 0, a pass was
+    dropped for an opponent 0.2 m behind the ball). Opponents within `near_m` of a count only
+    within `near_clearance_m` of the line."""
     a, b = np.asarray(a, float)[:2], np.asarray(b, float)[:2]
 
     def in_the_way(o) -> bool:
         o = np.asarray(o, float)[:2]
-        if float(np.dot(o - a, b - a)) < 0.0 or float(np.linalg.norm(o - a)) < ignore_within_m:
+        if float(np.dot(o - a, b - a)) < 0.0:
             return False
-        return segment_distance(o, a, b) < clearance_m
+        near = float(np.linalg.norm(o - a)) < near_m
+        return segment_distance(o, a, b) < (near_clearance_m if near else clearance_m)
 
     return not any(in_the_way(o) for o in s.opponents)
 

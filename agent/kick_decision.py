@@ -109,7 +109,7 @@ class KickOnce(KickDecision):
     _walk_started: float = field(default=0.0, repr=False)
     _kick_foot: str | None = field(default=None, repr=False)
     _walk_target: np.ndarray | None = field(default=None, repr=False)  # a turning walk's (ball frame)
-    _long_walked: bool = field(default=False, repr=False)  # a far kick's walk to its spot was made
+    _long_walked: bool = field(default=False, repr=False)  # the last walk went to the far kick's spot
 
     def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None:
         self._track_heading(world)
@@ -163,6 +163,7 @@ class KickOnce(KickDecision):
             return
         if self.first_refusal is None:
             self.first_refusal = refused
+        self._long_walked = False  # this walk goes to the direction's spot: no spot correction
         self._start_walk(walk, None, world, behaviors)
 
     def _long_kick_walk(self, world: WorldModel) -> tuple[Reposition, float | None] | None:
@@ -226,8 +227,9 @@ class KickOnce(KickDecision):
         if tolerance_m is not None:
             settings["position_tolerance_m"] = tolerance_m
         # The walk is steered by the ball estimate (vision), not by odometry, which drifts
-        # by centimetres over a sidestep: the target is the ball at the spot, with the first
-        # request's heading, in a frame on the ball (`_pose_from_ball`).
+        # by centimetres over a sidestep: the target is the ball at the spot, in a frame on the
+        # ball with the first request's heading (`_pose_from_ball`); the robot keeps that
+        # heading, or the walk's own `heading_rad`, or turns by `turn_rad`.
         x, y, theta = walk.pose_from_ball(self.turned_rad)
         if walk.turn_rad == 0.0:
             behaviors.request("walk_to_pose", x=x, y=y, theta=theta,

@@ -10,7 +10,8 @@ ball is active, number 1 keeps goal, the others support) and
   omnidirectional kick toward the target from wherever it stands (`agent.kick_decision`), or,
   in a keyframe team, after walking around the ball to the keyframe kick's alignment
   (`agent.keyframe_kick_decision`); a pass not kicked yet is dropped when an opponent comes
-  within `blocked_m` of its line (but not for one at the ball, within `contest_m` of it);
+  within `blocked_m` of its line (one at the ball, within `contest_m` of it, only when it
+  stands in the ball's way);
 * the goalkeeper and the supporters walk to their places (field pose from the localisation);
   while a teammate says it is passing, the supporters stand where they are (the pass is
   aimed there).
@@ -281,20 +282,24 @@ class SoccerDecision:
             return
         record = self.kicks[-1]
         record.finished_s = world.time_s
-        record.kicked = bool(self._sub.kicking and self._sub_kicked(behaviors))
+        # the kick behavior takes a request at the next cycle: until then its log is the last kick's
+        started = self._sub.kicking and behaviors.current_name in ("kick", "keyframe_kick")
+        record.kicked = bool(started and self._sub_kicked(behaviors))
         if not record.kicked:
             record.dropped = "the player fell"
-        self._state, self._sub = "play", None
+        self._state, self._sub, self.intention = "play", None, "none"
 
     def _pass_blocked(self) -> bool:
         """A pass not kicked yet whose line from the ball to its target an opponent has come
-        within `blocked_m` of (as this player sees them now), not counting opponents within
-        `contest_m` of the ball: they contest it, and a carry instead would go into them."""
+        within `blocked_m` of (as this player sees them now); an opponent within `contest_m`
+        of the ball contests it (a carry instead would go into it) and counts only within
+        `contest_clearance_m` of the line, in the ball's way."""
         record, s = self.kicks[-1], self._situation
         if record.kind != "pass" or self._sub.kicking or s is None or s.ball is None:
             return False
         b = self.spec.ball_play
-        return not line_clear(s, s.ball, record.target, b.blocked_m, ignore_within_m=b.contest_m)
+        return not line_clear(s, s.ball, record.target, b.blocked_m, near_m=b.contest_m,
+                              near_clearance_m=b.contest_clearance_m)
 
     def _sub_kicked(self, behaviors: BehaviorManager) -> bool:
         """Whether the kick was played (not refused, not given up)."""

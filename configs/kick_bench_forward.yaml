@@ -56,6 +56,7 @@ power:
 
 # bench path (Fig. 5): the ball of the forward kick whose curves are compared.
 path_ball_m: [0.15, -0.05]
+path_trials: 6
 
 # bench compare-kicks (issue 6): the robot stands with the ball 0.20 m ahead, between its feet;
 # both kickers kick toward each direction in the same trials (same ball jitter and seeds).

@@ -155,7 +155,8 @@ class LongKickSpec(Strict):
     """A kick asked farther than `beyond_m` first walks so that the ball lies at `ball_spot`;
     within `within_deg` of straight ahead the walk keeps the heading, farther to a side it also
     turns round the ball until the kick goes `turn_to_deg` to a side (without `turn_to_deg`
-    such a kick is taken from where the robot stands)."""
+    such a kick is taken from where the robot stands). Kicks asked beyond
+    `spot_tolerance_beyond_m` walk to within `spot_tolerance_m` of the spot, twice if need be."""
 
     beyond_m: float = Field(gt=0, description="the flat-sole kick's farthest (m)")
     within_deg: float = Field(ge=0, le=90, description="up to this far to a side the far kick "
@@ -167,10 +168,10 @@ class LongKickSpec(Strict):
         "a far kick asked more than within_deg to a side first turns around the ball until "
         "it goes this far to a side (None: no turn; it is kicked as asked, flat-soled)"))
     spot_tolerance_m: float | None = Field(default=None, gt=0, description=(
-        "the far kick's distance falls off within centimetres of its spot: a walk that "
-        "keeps the heading stops within this of it, and a ball found farther from it after a "
-        "walk is walked to again while reposition.attempts last (None: the reposition "
-        "walk's tolerance, no second walk)"))
+        "the far kick's distance falls off within centimetres of its spot: its walk (turning "
+        "or not) stops within this of it, and a ball found farther from it after the walk is "
+        "walked to again while reposition.attempts last (None: the reposition walk's "
+        "tolerance, no second walk)"))
     spot_tolerance_beyond_m: float = Field(default=0.0, ge=0, description=(
         "spot_tolerance_m holds for kicks asked farther than this (m); nearer far kicks walk "
         "with the reposition walk's tolerance and once"))

@@ -43,7 +43,10 @@ ball_play:
   # The far pass's walks take 5 to 10 s, and opponents come to the ball meanwhile: in the
   # default match (seed 0, tree 694def2) all 7 passes decided were dropped, 5 of them for an
   # opponent within 0.27 m of the ball (at it, beside it or behind it), none completed.
+  # Such an opponent still drops the pass when it stands in the ball's way: nearer the line
+  # than the ball's radius and a foot.
   contest_m: 0.3
+  contest_clearance_m: 0.1
   # Below a 3 m sideways pass: 0.4 - 0.05 * 3.0 - 0.25 * 0.2 = 0.20 with the ball 0.2 m ahead
   # of the passer (the pass goes 0.2 m back); with 0.2 here the carry won by 3e-4 (bench pass,
   # 3 m at +-90 deg). Passes are preferred.

@@ -55,8 +55,11 @@ class BallPlaySpec(Strict):
     blocked_m: float = Field(gt=0, description="a pass decided but not yet kicked is dropped "
                              "when an opponent comes this near its line (below open_m: the "
                              "estimates' jitter does not drop it)")
-    contest_m: float = Field(ge=0, description="... except by an opponent this near the ball: "
-                             "it contests the ball, and dropping the pass leaves a carry into it")
+    contest_m: float = Field(ge=0, description="... except that an opponent this near the ball "
+                             "contests it (dropping the pass leaves a carry into it): it drops "
+                             "the pass only within contest_clearance_m of the line")
+    contest_clearance_m: float = Field(ge=0, description="an opponent at the ball this near the "
+                                       "line is in the ball's way (the ball's radius and a foot)")
     dribble_utility: float
     dribble_distance_m: float = Field(gt=0)
     kick_power_margin: float = Field(gt=0, description="passes are kicked this factor farther "

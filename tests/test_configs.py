@@ -4,14 +4,23 @@ from __future__ import annotations
 import pytest
 
 from configs import CONFIG_DIR, ConfigError, load, preset_path
+from configs.bench_schema import KickBenchSpec
+from configs.keyframe_schema import KeyframeKickSpec
+from configs.kick_schema import KickSpec
+from configs.optimize_schema import OptimizeSpec
 from configs.schema import (AgentSpec, FieldSpec, MatchSpec, RobotBody, RobotFigures, SimSpec,
                             StandSpec)
+from configs.soccer_schema import SoccerSpec
+from configs.world_model_schema import WorldModelSpec
 
 SHIPPED = [
     (SimSpec, "sim.yaml"), (MatchSpec, "match.yaml"), (StandSpec, "stand.yaml"),
     (AgentSpec, "agent.yaml"), (RobotFigures, "robot/nao_h25_v50.yaml"),
     (RobotBody, "robot/nao_body.yaml"), (FieldSpec, "field/spl.yaml"),
-    (FieldSpec, "field/sim3d.yaml"),
+    (FieldSpec, "field/sim3d.yaml"), (KickSpec, "kick.yaml"),
+    (KickBenchSpec, "kick_bench.yaml"), (KickBenchSpec, "kick_bench_forward.yaml"),
+    (KeyframeKickSpec, "keyframe_kick.yaml"), (SoccerSpec, "soccer.yaml"),
+    (WorldModelSpec, "world_model.yaml"), (OptimizeSpec, "optimize.yaml"),
 ]
 
 

@@ -126,10 +126,13 @@ def test_an_opponent_behind_the_ball_does_not_block_its_line(spec):
         s = situation(ball=(0.0, 0.0), mates=[receiver], opponents=[in_the_way])
         assert not line_clear(s, s.ball, receiver.xy, b.open_m), in_the_way
         assert pass_options(s, b) == []
-    at_the_ball = situation(ball=(0.0, 0.0), mates=[receiver], opponents=[(0.1, 0.05)])
-    assert not line_clear(at_the_ball, at_the_ball.ball, receiver.xy, b.blocked_m)
-    assert line_clear(at_the_ball, at_the_ball.ball, receiver.xy, b.blocked_m,
-                      ignore_within_m=b.contest_m)
+    # at the ball (within contest_m), an opponent blocks only in the ball's way
+    near = dict(near_m=b.contest_m, near_clearance_m=b.contest_clearance_m)
+    beside = situation(ball=(0.0, 0.0), mates=[receiver], opponents=[(0.05, 0.15)])
+    assert not line_clear(beside, beside.ball, receiver.xy, b.blocked_m)
+    assert line_clear(beside, beside.ball, receiver.xy, b.blocked_m, **near)
+    ahead = situation(ball=(0.0, 0.0), mates=[receiver], opponents=[(0.1, 0.05)])
+    assert not line_clear(ahead, ahead.ball, receiver.xy, b.blocked_m, **near)
 
 
 def test_the_kick_direction_is_the_targets_bearing_from_the_ball_in_the_robot_frame():
@@ -197,8 +200,9 @@ def test_a_pass_not_kicked_yet_is_dropped_when_an_opponent_walks_into_its_line(s
 
 def test_a_fall_ends_the_kick_in_progress(spec):
     """FallGuard tells the decision of a fall: a kick not yet asked for (still walking to its
-    ball spot) is dropped, one asked for and not refused was played; either way the player
-    plays again once up, not waiting out give_up_s."""
+    ball spot), or asked for but not started or refused, is dropped; one running and not
+    refused was played; either way the player plays again once up, not waiting out
+    give_up_s."""
     from types import SimpleNamespace
 
     from agent.soccer_decision import KickRecord, SoccerDecision
@@ -208,15 +212,21 @@ def test_a_fall_ends_the_kick_in_progress(spec):
     kick_log = SimpleNamespace(refused=None)
     behaviors = SimpleNamespace(behaviors={"kick": SimpleNamespace(log=kick_log)},
                                 current_name="walk_to_pose", request=lambda name, **kw: None)
-    for kicking, played in ((False, False), (True, True)):
+    # (asked for, the behavior running, refused) -> played
+    for kicking, current, refused, played in ((False, "walk_to_pose", None, False),
+                                              (True, "kick", None, True),
+                                              (True, "stand", None, False),  # taken next cycle
+                                              (True, "kick", "out of reach", False)):
+        kick_log.refused, behaviors.current_name = refused, current
         decision = SoccerDecision(spec, 3, (0.0, 0.0, 0.0))
         decision.kicks.append(KickRecord(10.0, "shot", (4.5, 0.0), None, 2.8, 0.0, "shot"))
-        decision._state = "kick"
+        decision._state, decision.intention = "kick", "kick"
         decision._sub = SimpleNamespace(kicking=kicking)
         guard = FallGuard(decision)
         guard.detector = SimpleNamespace(update=lambda world: None, falling=True)
         guard.decide(world, behaviors)
         record = decision.kicks[-1]
         assert guard.state == "falling" and decision._state == "play" and decision._sub is None
+        assert decision.intention == "none"  # teammates are not told to wait for a pass
         assert record.finished_s == 20.0 and record.kicked is played
         assert (record.dropped == "the player fell") is not played

@@ -212,8 +212,10 @@ def test_a_far_kick_left_off_its_spot_walks_again_keeping_its_heading(spec):
     walk, walk_tolerance = after_one_walk(off)
     assert walk_tolerance == tolerance and walk.foot == "right" and walk.turn_rad == 0.0
     assert np.allclose(walk.walk[:2], off - spot)
-    # the target puts the ball at the spot with the heading the robot has now
+    # the target puts the ball at the spot with the heading the robot had when it was planned
+    # (the walk's own heading_rad, whatever heading is passed later)
     assert np.allclose(walk.pose_from_ball(turned), robot_in_kick_frame(spot, turned))
+    assert np.allclose(walk.pose_from_ball(0.0), robot_in_kick_frame(spot, turned))
     assert after_one_walk(spot + [0.5 * tolerance, 0.0]) is None
     assert after_one_walk(off, walks=spec.reposition.attempts) is None
     # a far kick asked nearer than spot_tolerance_beyond_m walks once, with the usual tolerance

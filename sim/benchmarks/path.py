@@ -5,7 +5,7 @@ A linear, a quadratic and a cubic curve for the same forward kick, each executed
 freely on its support foot (no fixed base). The executed path of the striking point is
 the simulator's ground truth, in the support sole frame, compared cycle by cycle with the
 planned point for that instant; the RMS is over every kick's samples pooled. The plot shows
-each curve's first kick.
+each curve's first kick that ran its Kick phase.
 """
 from __future__ import annotations
 
@@ -51,7 +51,8 @@ def executed_vs_planned(result: dict) -> tuple[np.ndarray, np.ndarray]:
 def run_path_job(job: dict) -> dict:
     """One traced kick (KickTrial fields): its planned and executed striking points (m)."""
     result = run_kick_trial(KickTrial(**job), trace=True)
-    planned, executed = executed_vs_planned(result) if result["kicked"] else ([], [])
+    # every kick that ran its Kick phase counts, whether it met the ball or not
+    planned, executed = (executed_vs_planned(result) if result["planned_strike"] else ([], []))
     return {"kicked": result["kicked"], "reason": result["reason"],
             "direction_deg": result["resulting_direction_deg"],
             "planned_m": np.asarray(planned).tolist(), "executed_m": np.asarray(executed).tolist()}
