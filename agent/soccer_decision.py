@@ -258,19 +258,13 @@ class SoccerDecision:
 
     def _kicking(self, world: WorldModel, behaviors: BehaviorManager) -> None:
         if self._pass_blocked():
-            record = self.kicks[-1]
-            record.finished_s, record.kicked = world.time_s, False
-            record.dropped = "an opponent came into the line"
-            self._state, self._sub = "play", None
+            self._end_kick(world, False, "an opponent came into the line")
             behaviors.request("stand")
             return
         self._sub.decide(world, behaviors)
         over = self._sub.finished and behaviors.current.done()
         if over or world.time_s - self._sub_started > self.spec.kick.give_up_s:
-            record = self.kicks[-1]
-            record.finished_s = world.time_s
-            record.kicked = bool(over and self._sub_kicked(behaviors))
-            self._state, self._sub = "play", None
+            self._end_kick(world, bool(over and self._sub_kicked(behaviors)))
 
     def fell(self, world: WorldModel, behaviors: BehaviorManager) -> None:
         """Called by FallGuard when this player falls: a kick in progress is over (a walk
@@ -280,14 +274,20 @@ class SoccerDecision:
         seed 0, tree 729f1fd: none of its 6 shots kicked)."""
         if self._state != "kick":
             return
-        record = self.kicks[-1]
-        record.finished_s = world.time_s
         # the kick behavior takes a request at the next cycle: until then its log is the last kick's
         started = self._sub.kicking and behaviors.current_name in ("kick", "keyframe_kick")
-        record.kicked = bool(started and self._sub_kicked(behaviors))
-        if not record.kicked:
-            record.dropped = "the player fell"
-        self._state, self._sub, self.intention = "play", None, "none"
+        played = bool(started and self._sub_kicked(behaviors))
+        self._end_kick(world, played, None if played else "the player fell")
+        self.intention = "none"
+
+    def _end_kick(self, world: WorldModel, kicked: bool, dropped: str | None = None) -> None:
+        """Close the kick in progress: its record (when, whether it was played, why it was
+        dropped) and back to play."""
+        record = self.kicks[-1]
+        record.finished_s, record.kicked = world.time_s, kicked
+        if dropped is not None:
+            record.dropped = dropped
+        self._state, self._sub = "play", None
 
     def _pass_blocked(self) -> bool:
         """A pass not kicked yet whose line from the ball to its target an opponent has come
