@@ -14,6 +14,10 @@ formation:
   - {role: midfielder, x_fraction: -0.15, y_fraction: -0.3}
 # The teams' kicks: the omnidirectional kick, or the keyframe baseline (--opponent).
 kickers: [omni, omni]
+# The agents of a match are dealt to this many processes (this one and agent_processes - 1
+# workers, sim/agent_host.py): the physics cannot overlap with the agents' cycle, but the agents
+# can think side by side. The game is the same, to the bit, with any number.
+agent_processes: 2
 # Passes (sim/match_events.py): completed when the ball, once rolling, passes within
 # pass_success_m of the receiver within pass_watch_s after the kick (the issue's 0.3 m).
 pass_success_m: 0.3

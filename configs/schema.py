@@ -367,6 +367,8 @@ class MatchSpec(Strict):
                                   "this near the receiver")
     pass_watch_s: float = Field(gt=0, description="... within this long after the kick")
     rolling_mps: float = Field(gt=0, description="a kicked ball rolls faster than this")
+    agent_processes: int = Field(ge=1, description="processes stepping a match's agents (this "
+                                 "one and agent_processes - 1 workers; 1: all here)")
     pass_drill: PassDrillSpec
     match_bench: MatchBenchSpec
     memory_warm_up_s: float = Field(ge=0, description="a match's memory growth is counted from "

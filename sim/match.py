@@ -24,6 +24,7 @@ from configs import CONFIG_DIR, load, preset_path
 from configs.kick_schema import KickSpec
 from configs.schema import AgentSpec, FieldSpec, MatchSpec, SimSpec, StandSpec
 from configs.soccer_schema import SoccerSpec
+from sim.agent_host import AgentHost
 from sim.match_events import PlayJudge, soccer_decision
 from sim.nao_urdf import load_body
 from sim.referee import Referee
@@ -53,6 +54,7 @@ class MatchSettings:
     opponent: str | None = None  # the second team's kicker; configs/match.yaml's if None
     params: Path | None = None  # the omnidirectional kick's parameter file
     kickers: tuple[str, str] | None = None  # both teams' kickers (left, right); overrides opponent
+    agent_processes: int | None = None  # processes stepping the agents; configs/match.yaml's if None
 
 
 def load_agent_config(sim: SimSpec) -> AgentConfig:
@@ -77,11 +79,23 @@ def formation_pose(spec: MatchSpec, field: FieldSpec, slot: int, side: str):
     return x, y, theta
 
 
+def soccer_agent(agent_config: AgentConfig, soccer: SoccerSpec, number: int,
+                 pose: tuple[float, float, float], kicker: str) -> Agent:
+    """A match player: the decision layer inside a FallGuard (fallen players get up)."""
+    return Agent(agent_config, decision=FallGuard(SoccerDecision(
+        soccer, number, pose, kicker, agent_config.kick_spec().reposition,
+        agent_config.keyframe_kick_spec())))
+
+
 def build(settings: MatchSettings) -> tuple[Simulation, MatchSpec]:
     match_spec = load(MatchSpec, settings.match_config)
     if settings.team_size > len(match_spec.formation):
         raise ValueError(f"--team-size: at most {len(match_spec.formation)} players per team "
                          f"(the formation in {settings.match_config.name} has that many slots)")
+    processes = (settings.agent_processes if settings.agent_processes is not None
+                 else match_spec.agent_processes)
+    if processes < 1:
+        raise ValueError(f"--agent-processes: at least 1, got {processes}")
     field = load(FieldSpec, preset_path("field", settings.field))
     sim_spec = load(SimSpec, settings.sim_config)
     agent_config = load_agent_config(sim_spec)
@@ -93,13 +107,25 @@ def build(settings: MatchSettings) -> tuple[Simulation, MatchSpec]:
         agent_config.kick = load(KickSpec, settings.params)
     soccer = load(SoccerSpec, SOCCER_CONFIG)
     start_angles = np.zeros(len(JOINT_NAMES))  # straight legs: Stand must bend them smoothly
-    for team, side, kicker in zip(match_spec.teams, ("left", "right"), team_kickers(settings, match_spec)):
-        for slot in range(settings.team_size):
-            pose = formation_pose(match_spec, field, slot, side)
-            agent = (Agent(agent_config, decision=FallGuard(SoccerDecision(
-                soccer, slot + 1, pose, kicker, agent_config.kick_spec().reposition,
-                agent_config.keyframe_kick_spec()))) if settings.with_agents else None)
-            simulation.add_player(team, slot + 1, side, pose, start_angles, agent)
+    seats = [(team, side, slot + 1, formation_pose(match_spec, field, slot, side), kicker)
+             for team, side, kicker in zip(match_spec.teams, ("left", "right"),
+                                           team_kickers(settings, match_spec))
+             for slot in range(settings.team_size)]
+    # The players are dealt to the processes in turn; process 0 is this one. The hosts start
+    # first and build their agents while this process builds its own.
+    builds: list[dict[int, tuple]] = [{} for _ in range(processes - 1)]
+    for k, (_, _, number, pose, kicker) in enumerate(seats):
+        if settings.with_agents and k % processes:
+            builds[k % processes - 1][k] = (soccer_agent, (agent_config, soccer, number, pose, kicker))
+    hosted = {}
+    for n, batch in enumerate(builds):
+        if batch:
+            hosted.update(AgentHost(batch, name=f"agents-{n + 1}").agents)
+    for k, (team, side, number, pose, kicker) in enumerate(seats):
+        agent = hosted.get(k)
+        if agent is None and settings.with_agents:
+            agent = soccer_agent(agent_config, soccer, number, pose, kicker)
+        simulation.add_player(team, number, side, pose, start_angles, agent)
     if not settings.with_agents:  # raw stepping holds the start posture
         for player in simulation.players:
             player.robot.command(agent_config.stand.posture_rad)

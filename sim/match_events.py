@@ -12,13 +12,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from agent.soccer_decision import KickRecord, SoccerDecision
+from sim.agent_host import MirroredDecision
 
 
-def soccer_decision(player) -> SoccerDecision | None:
-    """The player's SoccerDecision (inside its FallGuard), if it has one."""
+def soccer_decision(player) -> SoccerDecision | MirroredDecision | None:
+    """The player's SoccerDecision (inside its FallGuard), if it has one; for an agent hosted
+    in a worker process, the mirror of its kick records."""
     decision = getattr(player.agent, "decision", None)
     decision = getattr(decision, "inner", decision)
-    return decision if isinstance(decision, SoccerDecision) else None
+    return decision if isinstance(decision, (SoccerDecision, MirroredDecision)) else None
 
 
 @dataclass

@@ -16,6 +16,7 @@ import numpy as np
 
 from agent.interface import Action, GameState, Perception
 from configs.schema import FieldSpec, RobotBody, SimSpec
+from sim.agent_host import AgentHost, RemoteAgent, Reply
 from sim.perception import Sensors, Snapshot
 from sim.referee import PlayerState, Referee
 from sim.robot import SimRobot
@@ -97,21 +98,35 @@ class Simulation:
                          team=player.team, side=player.side, number=player.number)
 
     def step(self) -> None:
-        """One agent cycle: sense, think and act for every player, then the physics."""
+        """One agent cycle: sense, think and act for every player, then the physics.
+
+        Players whose agent is hosted in a worker process (:class:`sim.agent_host.RemoteAgent`)
+        are perceived first and their Perceptions sent off; the others are stepped here
+        meanwhile. Every player's sensors draw from its own robot's random generator, so the
+        order of perceiving does not change what anyone perceives."""
         t0 = time.perf_counter()
         vision_cycle = self.cycle % self.sim.sensors.vision.update_cycles == 0
         snapshot = (Snapshot.take(self.world.ball_position(), self.world.geometry,
                                   self.world.robots) if vision_cycle else None)
-        outgoing: list[tuple[Player, str]] = []
+        hosted: dict[AgentHost, dict[int, Perception]] = {}
         for player in self.players:
-            if player.agent is None:
-                continue
-            perception = player.sensors.perceive(self.world.time_s, self.cycle,
-                                                 self._game_state(player), snapshot, player.inbox)
-            player.inbox = []
-            action = self._act(player, perception)
-            if action is not None:
-                self._apply(player, action, outgoing)
+            if isinstance(player.agent, RemoteAgent):
+                batch = hosted.setdefault(player.agent.host, {})
+                batch[player.agent.key] = self._perceive(player, snapshot)
+        for host, batch in hosted.items():
+            host.send(batch)
+        actions: dict[int, Action | None] = {}
+        for k, player in enumerate(self.players):
+            if player.agent is not None and not isinstance(player.agent, RemoteAgent):
+                actions[k] = self._act(player, self._perceive(player, snapshot))
+        replies = {host: host.receive() for host in hosted}
+        for k, player in enumerate(self.players):
+            if isinstance(player.agent, RemoteAgent):
+                actions[k] = self._hosted_action(player, replies[player.agent.host][player.agent.key])
+        outgoing: list[tuple[Player, str]] = []
+        for k, player in enumerate(self.players):
+            if actions.get(k) is not None:
+                self._apply(player, actions[k], outgoing)
         self._deliver(outgoing)
         t1 = time.perf_counter()
         self.world.step_cycle()
@@ -121,6 +136,12 @@ class Simulation:
         t2 = time.perf_counter()
         self.agent_wall_s += t1 - t0
         self.physics_wall_s += t2 - t1
+
+    def _perceive(self, player: Player, snapshot: Snapshot | None) -> Perception:
+        perception = player.sensors.perceive(self.world.time_s, self.cycle,
+                                             self._game_state(player), snapshot, player.inbox)
+        player.inbox = []
+        return perception
 
     def _touches(self) -> list[tuple[str, int]]:
         """Who touched the ball during the last cycle (any physics step), earliest first."""
@@ -161,12 +182,22 @@ class Simulation:
         try:
             return player.agent.step(perception)
         except Exception:  # one faulty agent must not stop the game
-            player.errors += 1
             log.exception("agent %s %d raised; holding its last targets", player.team,
                           player.number)
-            if player.errors == 1:
-                self.log_event("error", f"{player.team} {player.number}: agent raised an exception")
+            self._count_error(player)
             return None
+
+    def _hosted_action(self, player: Player, reply: Reply) -> Action | None:
+        if reply.error is not None:
+            log.error("agent %s %d raised; holding its last targets\n%s", player.team,
+                      player.number, reply.error)
+            self._count_error(player)
+        return reply.action
+
+    def _count_error(self, player: Player) -> None:
+        player.errors += 1
+        if player.errors == 1:
+            self.log_event("error", f"{player.team} {player.number}: agent raised an exception")
 
     def _apply(self, player: Player, action: Action, outgoing: list) -> None:
         player.robot.command(action.joint_targets)
@@ -202,4 +233,8 @@ class Simulation:
                 on_cycle(self)
 
     def close(self) -> None:
+        """Stop the agent processes (their agents' stage times are fetched first) and the
+        world."""
+        for host in {p.agent.host for p in self.players if isinstance(p.agent, RemoteAgent)}:
+            host.close()
         self.world.close()

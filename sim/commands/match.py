@@ -37,6 +37,9 @@ def add_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--params", type=Path, metavar="FILE",
                         help="the agents' kick parameter file (default configs/kick.yaml), "
                              "e.g. one written by optimize kick")
+    parser.add_argument("--agent-processes", type=positive_int, default=None, metavar="N",
+                        help="processes stepping the agents, this one included (default from "
+                             "configs/match.yaml; 1: all in this one; the game is the same)")
     parser.add_argument("--match-config", type=Path, default=MATCH_CONFIG, metavar="FILE",
                         help="match settings (default configs/match.yaml)")
     add_common(parser)
@@ -58,7 +61,7 @@ def run(args: argparse.Namespace) -> int:
         duration_s=args.duration, halves=args.halves, half_duration_s=args.half_duration,
         seed=args.seed, gui=args.gui,
         record=args.record, sim_config=args.sim_config, match_config=args.match_config,
-        opponent=args.opponent, params=args.params)
+        opponent=args.opponent, params=args.params, agent_processes=args.agent_processes)
     check_record(settings.record)
     if settings.team_size > len(defaults.formation):
         raise CommandError(f"--team-size: at most {len(defaults.formation)} players per team "
