@@ -18,6 +18,11 @@ kickers: [omni, omni]
 # workers, sim/agent_host.py): the physics cannot overlap with the agents' cycle, but the agents
 # can think side by side. The game is the same, to the bit, with any number.
 agent_processes: 2
+# Pipelined, the physics of a cycle runs while the agents (all in the workers) think about the
+# perception taken before it: every Action then acts one cycle (20 ms) after its Perception
+# instead of at once. Faster (default match, seed 0: real-time factor 1.52 against 1.27), but not
+# the game the benchmarks play: off by default (--pipelined).
+pipelined: false
 # Passes (sim/match_events.py): completed when the ball, once rolling, passes within
 # pass_success_m of the receiver within pass_watch_s after the kick (the issue's 0.3 m).
 pass_success_m: 0.3

@@ -369,6 +369,8 @@ class MatchSpec(Strict):
     rolling_mps: float = Field(gt=0, description="a kicked ball rolls faster than this")
     agent_processes: int = Field(ge=1, description="processes stepping a match's agents (this "
                                  "one and agent_processes - 1 workers; 1: all here)")
+    pipelined: bool = Field(description="the physics runs while the agents think; each Action "
+                            "then acts one cycle late (needs agent_processes >= 2)")
     pass_drill: PassDrillSpec
     match_bench: MatchBenchSpec
     memory_warm_up_s: float = Field(ge=0, description="a match's memory growth is counted from "

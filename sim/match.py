@@ -55,6 +55,7 @@ class MatchSettings:
     params: Path | None = None  # the omnidirectional kick's parameter file
     kickers: tuple[str, str] | None = None  # both teams' kickers (left, right); overrides opponent
     agent_processes: int | None = None  # processes stepping the agents; configs/match.yaml's if None
+    pipelined: bool | None = None  # physics beside the agents, actions one cycle late; the config's if None
 
 
 def load_agent_config(sim: SimSpec) -> AgentConfig:
@@ -96,6 +97,10 @@ def build(settings: MatchSettings) -> tuple[Simulation, MatchSpec]:
                  else match_spec.agent_processes)
     if processes < 1:
         raise ValueError(f"--agent-processes: at least 1, got {processes}")
+    pipelined = settings.pipelined if settings.pipelined is not None else match_spec.pipelined
+    if pipelined and processes < 2:
+        raise ValueError("--pipelined: the agents run in worker processes, so --agent-processes "
+                         f"must be at least 2, got {processes}")
     field = load(FieldSpec, preset_path("field", settings.field))
     sim_spec = load(SimSpec, settings.sim_config)
     agent_config = load_agent_config(sim_spec)
@@ -111,12 +116,13 @@ def build(settings: MatchSettings) -> tuple[Simulation, MatchSpec]:
              for team, side, kicker in zip(match_spec.teams, ("left", "right"),
                                            team_kickers(settings, match_spec))
              for slot in range(settings.team_size)]
-    # The players are dealt to the processes in turn; process 0 is this one. The hosts start
-    # first and build their agents while this process builds its own.
+    # The players are dealt to the processes in turn; process 0 is this one (pipelined: the
+    # physics' only). The hosts start first and build their agents while this one builds its own.
     builds: list[dict[int, tuple]] = [{} for _ in range(processes - 1)]
     for k, (_, _, number, pose, kicker) in enumerate(seats):
-        if settings.with_agents and k % processes:
-            builds[k % processes - 1][k] = (soccer_agent, (agent_config, soccer, number, pose, kicker))
+        slot = k % (processes - 1) + 1 if pipelined else k % processes
+        if settings.with_agents and slot:
+            builds[slot - 1][k] = (soccer_agent, (agent_config, soccer, number, pose, kicker))
     hosted = {}
     for n, batch in enumerate(builds):
         if batch:
@@ -126,6 +132,7 @@ def build(settings: MatchSettings) -> tuple[Simulation, MatchSpec]:
         if agent is None and settings.with_agents:
             agent = soccer_agent(agent_config, soccer, number, pose, kicker)
         simulation.add_player(team, number, side, pose, start_angles, agent)
+    simulation.pipelined = pipelined and settings.with_agents
     if not settings.with_agents:  # raw stepping holds the start posture
         for player in simulation.players:
             player.robot.command(agent_config.stand.posture_rad)
@@ -145,7 +152,7 @@ def play(settings: MatchSettings, progress=print) -> dict:
     next_report = match_spec.progress_every_s
     judge = PlayJudge(match_spec.pass_success_m, match_spec.pass_watch_s, match_spec.rolling_mps)
     printed = 0
-    memory = MemoryTrace(match_spec.memory_warm_up_s)
+    memory = MemoryTrace(match_spec.memory_warm_up_s, pids=simulation.agent_process_ids())
     wall_start = time.perf_counter()
     try:
         referee = simulation.referee
@@ -175,18 +182,20 @@ def play(settings: MatchSettings, progress=print) -> dict:
 
 
 class MemoryTrace:
-    """This process's resident memory (MB) through a match, sampled every `every_s` of
-    simulated time: the growth is counted from the first sample after `warm_up_s`, once what
-    fills only at the start (imports, the first plans and solves) is there."""
+    """The resident memory (MB) of this process and of the agent processes `pids` through a
+    match, sampled every `every_s` of simulated time: the growth is counted from the first
+    sample after `warm_up_s`, once what fills only at the start (imports, the first plans and
+    solves) is there."""
 
-    def __init__(self, warm_up_s: float, every_s: float = 10.0) -> None:
-        self.warm_up_s, self.every_s = warm_up_s, every_s
+    def __init__(self, warm_up_s: float, every_s: float = 10.0, pids: tuple[int, ...] = ()) -> None:
+        self.warm_up_s, self.every_s, self.pids = warm_up_s, every_s, pids
         self.samples: list[tuple[float, float]] = []
         self._next_s = 0.0
 
     def sample(self, time_s: float) -> None:
         if time_s + 1e-9 >= self._next_s:
-            self.samples.append((round(time_s, 3), round(resident_mb(), 2)))
+            total = resident_mb() + sum(resident_mb(pid) for pid in self.pids)
+            self.samples.append((round(time_s, 3), round(total, 2)))
             self._next_s += self.every_s
 
     def summary(self) -> dict:
@@ -199,13 +208,16 @@ class MemoryTrace:
                 "samples": self.samples}
 
 
-def resident_mb() -> float:
-    """This process's resident set size (MB): /proc on Linux, else the peak from getrusage."""
+def resident_mb(pid: int | None = None) -> float:
+    """The resident set size (MB) of process `pid` (default: this one): /proc on Linux; else
+    this process's peak from getrusage, and 0 for another process."""
     try:
-        with open("/proc/self/statm") as statm:
+        with open(f"/proc/{pid or 'self'}/statm") as statm:
             pages = int(statm.read().split()[1])
         return pages * os.sysconf("SC_PAGE_SIZE") / 2**20
     except (OSError, ValueError, IndexError):
+        if pid is not None:
+            return 0.0
         import resource  # Unix only
 
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss

@@ -74,6 +74,7 @@ class Simulation:
         self.players: list[Player] = []
         self.events: list[Event] = []
         self.cycle = 0
+        self.pipelined = False  # see step(); set by the match runner when every agent is hosted
         self.agent_wall_s = 0.0
         self.physics_wall_s = 0.0
 
@@ -103,39 +104,72 @@ class Simulation:
         Players whose agent is hosted in a worker process (:class:`sim.agent_host.RemoteAgent`)
         are perceived first and their Perceptions sent off; the others are stepped here
         meanwhile. Every player's sensors draw from its own robot's random generator, so the
-        order of perceiving does not change what anyone perceives."""
+        order of perceiving does not change what anyone perceives.
+
+        With `pipelined` (every agent hosted), the physics of this cycle runs while the hosted
+        agents think, on the targets they sent the cycle before: each Action then acts one
+        cycle (20 ms) after its Perception, instead of at once; a different game, faster."""
         t0 = time.perf_counter()
-        vision_cycle = self.cycle % self.sim.sensors.vision.update_cycles == 0
-        snapshot = (Snapshot.take(self.world.ball_position(), self.world.geometry,
-                                  self.world.robots) if vision_cycle else None)
-        hosted: dict[AgentHost, dict[int, Perception]] = {}
+        snapshot = self._snapshot()
+        hosted = self._send_hosted(snapshot)
+        actions: dict[int, Action | None] = {}
+        local = [(k, player) for k, player in enumerate(self.players)
+                 if player.agent is not None and not isinstance(player.agent, RemoteAgent)]
+        if self.pipelined:
+            perceived = [(k, player, self._perceive(player, snapshot)) for k, player in local]
+            t1 = time.perf_counter()
+            self._physics()
+            t2 = time.perf_counter()
+            for k, player, perception in perceived:
+                actions[k] = self._act(player, perception)
+            self._collect_hosted(hosted, actions)
+            self._apply_all(actions)
+            self.agent_wall_s += (t1 - t0) + (time.perf_counter() - t2)
+            self.physics_wall_s += t2 - t1
+            return
+        for k, player in local:
+            actions[k] = self._act(player, self._perceive(player, snapshot))
+        self._collect_hosted(hosted, actions)
+        self._apply_all(actions)
+        t1 = time.perf_counter()
+        self._physics()
+        t2 = time.perf_counter()
+        self.agent_wall_s += t1 - t0
+        self.physics_wall_s += t2 - t1
+
+    def _snapshot(self) -> Snapshot | None:
+        if self.cycle % self.sim.sensors.vision.update_cycles != 0:
+            return None
+        return Snapshot.take(self.world.ball_position(), self.world.geometry, self.world.robots)
+
+    def _send_hosted(self, snapshot: Snapshot | None) -> list[AgentHost]:
+        batches: dict[AgentHost, dict[int, Perception]] = {}
         for player in self.players:
             if isinstance(player.agent, RemoteAgent):
-                batch = hosted.setdefault(player.agent.host, {})
+                batch = batches.setdefault(player.agent.host, {})
                 batch[player.agent.key] = self._perceive(player, snapshot)
-        for host, batch in hosted.items():
+        for host, batch in batches.items():
             host.send(batch)
-        actions: dict[int, Action | None] = {}
-        for k, player in enumerate(self.players):
-            if player.agent is not None and not isinstance(player.agent, RemoteAgent):
-                actions[k] = self._act(player, self._perceive(player, snapshot))
-        replies = {host: host.receive() for host in hosted}
+        return list(batches)
+
+    def _collect_hosted(self, hosts: list[AgentHost], actions: dict[int, Action | None]) -> None:
+        replies = {host: host.receive() for host in hosts}
         for k, player in enumerate(self.players):
             if isinstance(player.agent, RemoteAgent):
                 actions[k] = self._hosted_action(player, replies[player.agent.host][player.agent.key])
+
+    def _apply_all(self, actions: dict[int, Action | None]) -> None:
         outgoing: list[tuple[Player, str]] = []
         for k, player in enumerate(self.players):
             if actions.get(k) is not None:
                 self._apply(player, actions[k], outgoing)
         self._deliver(outgoing)
-        t1 = time.perf_counter()
+
+    def _physics(self) -> None:
         self.world.step_cycle()
         self.cycle += 1
         self._referee_step()
         self._watch_falls()
-        t2 = time.perf_counter()
-        self.agent_wall_s += t1 - t0
-        self.physics_wall_s += t2 - t1
 
     def _perceive(self, player: Player, snapshot: Snapshot | None) -> Perception:
         perception = player.sensors.perceive(self.world.time_s, self.cycle,
@@ -231,6 +265,11 @@ class Simulation:
             self.step()
             if on_cycle is not None:
                 on_cycle(self)
+
+    def agent_process_ids(self) -> tuple[int, ...]:
+        """The process ids of the worker processes hosting agents."""
+        return tuple(sorted({p.agent.host.process.pid for p in self.players
+                             if isinstance(p.agent, RemoteAgent)}))
 
     def close(self) -> None:
         """Stop the agent processes (their agents' stage times are fetched first) and the

@@ -29,6 +29,16 @@ class Replay:
         return Action(self.targets, say=f"c{self.cycles}")
 
 
+class Counting(Replay):
+    """Turns its head by 0.01 rad more each cycle: the physics shows whose Action it used."""
+
+    def step(self, perception):
+        self.cycles += 1
+        targets = self.targets.copy()
+        targets[0] = 0.01 * self.cycles
+        return Action(targets)
+
+
 def unbuildable():
     raise ValueError("no such robot")
 
@@ -134,3 +144,27 @@ def test_a_perception_travels_to_the_worker_exactly(spl_field, sim_spec, stand_a
         packed = pack(perception)
         assert isinstance(packed, tuple)  # packed, not passed through
         assert _identical(unpack(pickle.loads(pickle.dumps(packed))), perception)
+
+
+@pytest.mark.parametrize("pipelined", [False, True])
+def test_pipelined_actions_act_one_cycle_late(spl_field, sim_spec, stand_angles, pipelined):
+    simulation = Simulation(spl_field, sim_spec, load_body(), Referee(spl_field, 0.042, 30.0))
+    simulation.pipelined = pipelined
+    host = AgentHost({0: (Counting, (stand_angles,))})
+    try:
+        hosted = simulation.add_player("blue", 1, "left", (-1.0, 0.0, 0.0), stand_angles,
+                                       host.agents[0])
+        local = simulation.add_player("blue", 2, "left", (-1.0, 1.0, 0.0), stand_angles,
+                                      Counting(stand_angles))
+        hosted.robot.command(stand_angles)
+        local.robot.command(stand_angles)
+        seen = []  # the head targets each physics step ran with: (hosted, local)
+        step_cycle = simulation.world.step_cycle
+        simulation.world.step_cycle = lambda: (seen.append(
+            (hosted.robot.joint_targets[0], local.robot.joint_targets[0])), step_cycle())
+        for _ in range(3):
+            simulation.step()
+    finally:
+        simulation.close()
+    expected = [stand_angles[0], 0.01, 0.02] if pipelined else [0.01, 0.02, 0.03]
+    assert seen == [(pytest.approx(e), pytest.approx(e)) for e in expected]

@@ -46,7 +46,7 @@ def test_summary_adds_up_the_matches():
 
 def test_memory_growth_is_counted_after_the_warm_up(monkeypatch):
     readings = iter([100.0, 180.0, 200.0, 210.0, 205.0])
-    monkeypatch.setattr(sim.match, "resident_mb", lambda: next(readings))
+    monkeypatch.setattr(sim.match, "resident_mb", lambda pid=None: next(readings))
     trace = MemoryTrace(warm_up_s=15.0, every_s=10.0)
     for step in range(0, 4100, 2):  # 41 s in 20 ms cycles: samples at 0, 10, 20, 30, 40 s
         trace.sample(step / 100)
@@ -72,3 +72,16 @@ def test_bench_match_rejects_a_negative_half():
     result = run("bench", "match", "--half-duration", "-3")
     assert result.returncode == 2 and "--half-duration" in result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_memory_counts_the_agent_processes_too(monkeypatch):
+    monkeypatch.setattr(sim.match, "resident_mb", lambda pid=None: 50.0 if pid == 4242 else 100.0)
+    trace = MemoryTrace(warm_up_s=0.0, pids=(4242,))
+    trace.sample(0.0)
+    assert trace.samples == [(0.0, 150.0)]
+
+
+def test_resident_memory_of_a_process_by_its_id():
+    import os
+
+    assert sim.match.resident_mb(os.getpid()) == pytest.approx(sim.match.resident_mb(), rel=0.05)

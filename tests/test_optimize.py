@@ -321,7 +321,7 @@ def test_match_params_reach_every_agents_kick(tmp_path, kick):
                   "budget": 8, "foot": "right", "initial_objective": 5.0, "best_objective": 4.0,
                   "best_source": "test"})
     simulation, _ = build(MatchSettings(field="spl", team_size=1, duration_s=0.1,
-                                        params=path))
+                                        params=path, agent_processes=1))  # agents inspected here
     try:
         for player in simulation.players:
             used = player.agent.behaviors.behaviors["kick"].spec

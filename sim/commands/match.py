@@ -40,6 +40,10 @@ def add_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--agent-processes", type=positive_int, default=None, metavar="N",
                         help="processes stepping the agents, this one included (default from "
                              "configs/match.yaml; 1: all in this one; the game is the same)")
+    parser.add_argument("--pipelined", action="store_true", default=None,
+                        help="the physics runs while the agents think, each Action acting one "
+                             "cycle (20 ms) late: faster, and not the same game (default from "
+                             "configs/match.yaml)")
     parser.add_argument("--match-config", type=Path, default=MATCH_CONFIG, metavar="FILE",
                         help="match settings (default configs/match.yaml)")
     add_common(parser)
@@ -61,8 +65,13 @@ def run(args: argparse.Namespace) -> int:
         duration_s=args.duration, halves=args.halves, half_duration_s=args.half_duration,
         seed=args.seed, gui=args.gui,
         record=args.record, sim_config=args.sim_config, match_config=args.match_config,
-        opponent=args.opponent, params=args.params, agent_processes=args.agent_processes)
+        opponent=args.opponent, params=args.params, agent_processes=args.agent_processes,
+        pipelined=args.pipelined)
     check_record(settings.record)
+    processes = settings.agent_processes or defaults.agent_processes
+    if (defaults.pipelined if settings.pipelined is None else settings.pipelined) and processes < 2:
+        raise CommandError(f"--pipelined: the agents run in worker processes, so "
+                           f"--agent-processes must be at least 2, got {processes}")
     if settings.team_size > len(defaults.formation):
         raise CommandError(f"--team-size: at most {len(defaults.formation)} players per team "
                            f"(the formation in {args.match_config} has that many slots)")
