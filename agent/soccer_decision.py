@@ -191,7 +191,17 @@ class SoccerDecision:
         if not self._has_target or moved > self.spec.retarget_m or turned > self.spec.retarget_deg:
             self._field_target, self._has_target = target, True
         behaviors.request("walk_to_pose", x=0.0, y=0.0, theta=0.0,
-                          pose_estimate=self._pose_from_field_target)
+                          pose_estimate=self._pose_from_field_target,
+                          obstacles=self._other_robots)
+
+    def _other_robots(self, world: WorldModel) -> list[np.ndarray]:
+        """Teammates and opponents as this player sees them, in its robot frame (m): the walk
+        keeps clear of them (behaviors/walk_to_pose.py)."""
+        s = self._situation
+        if s is None:
+            return []
+        points = [mate.xy for mate in s.mates.values()] + list(s.opponents)
+        return [np.asarray(relative(world.pose, [p[0], p[1], 0.0])[:2]) for p in points]
 
     def _pose_from_field_target(self, world: WorldModel) -> tuple[float, float, float]:
         x, y, theta = relative(self._field_target, world.pose)
@@ -225,7 +235,7 @@ class SoccerDecision:
         self.intention = "go_to_ball"
         behaviors.request("walk_to_pose", x=0.0, y=0.0, theta=0.0,
                           pose_estimate=self._pose_from_ball_target,
-                          settings=dict(a.walk_to_pose))
+                          settings=dict(a.walk_to_pose), obstacles=self._other_robots)
 
     def _pose_from_ball_target(self, world: WorldModel) -> tuple[float, float, float]:
         """The robot's pose in the frame of the place `stop_distance_m` short of the ball on

@@ -13,6 +13,11 @@ walks omnidirectionally; the speed is proportional to the distance, limited by t
 maxima, and the limit falls linearly within ``slow_down_distance_m``. It has arrived within
 ``position_tolerance_m`` and ``angle_tolerance_deg``; it sets off again only if the error grows
 beyond ``hysteresis`` times those tolerances.
+
+With ``obstacles`` (a callable giving other robots' positions in the robot frame), the walk keeps
+clear of them (:func:`keep_clear`): within ``obstacle_influence_m`` of one, the part of the
+velocity that approaches it is taken out progressively, all of it at ``obstacle_stop_m``, and
+given back as a sidestep round it.
 """
 from __future__ import annotations
 
@@ -30,6 +35,29 @@ if TYPE_CHECKING:
     from world_model.world_model import WorldModel
 
 PoseEstimate = Callable[["WorldModel"], tuple[float, float, float]]
+Obstacles = Callable[["WorldModel"], list]
+
+
+def keep_clear(velocity_xy, obstacles, stop_m: float, influence_m: float) -> np.ndarray:
+    """The walk velocity (vx, vy m/s, robot frame) with its approach to each obstacle (x, y m,
+    robot frame) nearer than `influence_m` reduced linearly to none at `stop_m`; what is taken
+    out goes sideways round the obstacle, on the side the velocity already leans to (left when
+    it heads straight at it). Moving away or past an obstacle is left as it is."""
+    v = np.array(velocity_xy, dtype=float)
+    for obstacle in obstacles:
+        o = np.asarray(obstacle, dtype=float)[:2]
+        distance = float(np.hypot(*o))
+        if distance >= influence_m or distance < 1e-9:
+            continue
+        toward = o / distance
+        approach = float(v @ toward)
+        if approach <= 0.0:
+            continue
+        kept = min(max((distance - stop_m) / (influence_m - stop_m), 0.0), 1.0)
+        removed = (1.0 - kept) * approach
+        left = np.array([-toward[1], toward[0]])
+        v += removed * ((1.0 if v @ left >= 0.0 else -1.0) * left - toward)
+    return v
 
 
 def field_pose(world: "WorldModel") -> tuple[float, float, float]:
@@ -96,17 +124,22 @@ class WalkToPose(Behavior):
         self.estimate = self.default_estimate
         self.target = np.zeros(3)
         self.last_command = np.zeros(3)
+        self.obstacles: Obstacles | None = None
+        self.active_spec = spec
 
     def start(self, world: "WorldModel", x: float = 0.0, y: float = 0.0, theta: float = 0.0,
               relative: bool = False, pose_estimate: PoseEstimate | None = None,
-              settings: dict | None = None, **_ignored) -> None:
+              settings: dict | None = None, obstacles: Obstacles | None = None,
+              **_ignored) -> None:
         """Walk to (x, y m, theta rad). `settings` (WalkToPoseSpec fields) replace the
         configured ones for this walk: a kick's reposition needs centimetres, positioning
-        does not."""
+        does not. `obstacles`: see the module docstring."""
         self.estimate = pose_estimate or self.default_estimate
+        self.obstacles = obstacles
         spec = self.spec
         if settings:
             spec = WalkToPoseSpec.model_validate({**self.spec.model_dump(), **settings})
+        self.active_spec = spec
         self.controller = WalkToPoseController(spec, self.walk.spec.limits)
         self.walk.start(world, **self._walk_arguments())
         target = np.array([x, y, theta], float)
@@ -121,6 +154,10 @@ class WalkToPose(Behavior):
 
     def step(self, world: "WorldModel") -> np.ndarray:
         command = self.controller.command(self.estimate(world), self.target)
+        if self.obstacles is not None:
+            s = self.active_spec
+            command[:2] = keep_clear(command[:2], self.obstacles(world), s.obstacle_stop_m,
+                                     s.obstacle_influence_m)
         self.last_command = command
         self.walk.set_command(*command)
         return self.walk.step(world)

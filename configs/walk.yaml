@@ -104,6 +104,13 @@ walk_to_pose:
   face_target_beyond_m: 0.8      # farther than this, turn toward the target while walking
   align_within_m: 0.3            # nearer than this, turn to the final heading
   hysteresis: 2.0                # once done, restart only beyond this factor of the tolerances
+  # Keeping clear of other robots, when the caller gives them (the match's players do): 12 of
+  # the 14 falls in the first half of the default match (seed 0) came with another robot's
+  # centre within 0.39-0.50 m: two players at the ball, or one walking into a robot that was
+  # getting up. The approach to a robot is reduced from obstacle_influence_m and stopped at
+  # obstacle_stop_m (centre to centre); what is taken out becomes a sidestep round it.
+  obstacle_stop_m: 0.4
+  obstacle_influence_m: 0.8
 
 # `python run_agent.py bench walk`: measured on the simulator's ground truth.
 bench:

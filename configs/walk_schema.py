@@ -130,6 +130,17 @@ class WalkToPoseSpec(Strict):
     face_target_beyond_m: float = Field(ge=0)
     align_within_m: float = Field(ge=0)
     hysteresis: float = Field(ge=1)
+    obstacle_stop_m: float = Field(gt=0, description="no approach to another robot nearer "
+                                   "than this (centre to centre), when obstacles are given")
+    obstacle_influence_m: float = Field(gt=0, description="the approach is reduced from this "
+                                        "distance on")
+
+    @model_validator(mode="after")
+    def _influence_beyond_stop(self) -> "WalkToPoseSpec":
+        if self.obstacle_influence_m <= self.obstacle_stop_m:
+            raise ValueError(f"obstacle_influence_m ({self.obstacle_influence_m}) must be larger "
+                             f"than obstacle_stop_m ({self.obstacle_stop_m})")
+        return self
 
 
 class WalkBenchSpec(Strict):

@@ -230,3 +230,26 @@ def test_a_fall_ends_the_kick_in_progress(spec):
         assert decision.intention == "none"  # teammates are not told to wait for a pass
         assert record.finished_s == 20.0 and record.kicked is played
         assert (record.dropped == "the player fell") is not played
+
+
+def test_players_walk_clear_of_the_other_robots_they_see(spec, monkeypatch):
+    """Every walk of the decision layer gives the walk the other robots (teammates and
+    opponents), in the robot frame, to keep clear of."""
+    import agent.soccer_decision as soccer_decision
+    from types import SimpleNamespace
+
+    requests = []
+    behaviors = SimpleNamespace(request=lambda name, **kwargs: requests.append((name, kwargs)))
+    world = SimpleNamespace(time_s=0.0, team_message=lambda intention: intention,
+                            pose=np.array([-2.0, 1.5, math.pi / 2]))
+    s = situation(pose=tuple(world.pose), ball=(3.0, 0.0),
+                  mates=[mate(2, (-2.0, 2.5)), mate(4, (2.8, 0.0))], opponents=[(-3.0, 1.5)],
+                  number=3)  # number 4 plays the ball, number 3 supports
+    monkeypatch.setattr(soccer_decision, "situation_from", lambda world, number: s)
+    decision = soccer_decision.SoccerDecision(spec, 3, (-2.0, 1.5, 0.0))
+    decision.decide(world, behaviors)
+    (name, kwargs), = requests
+    assert name == "walk_to_pose"
+    seen = kwargs["obstacles"](world)
+    # facing +y: a teammate 1 m to the field's +y is 1 m ahead, the opponent at -x on the left
+    assert np.allclose(seen, [(1.0, 0.0), (-1.5, -4.8), (0.0, 1.0)], atol=1e-9)

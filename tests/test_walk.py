@@ -14,7 +14,7 @@ from behaviors.walk.gait import GaitGenerator
 from behaviors.walk.library import load_getup_config, load_walk_config
 from behaviors.walk.walk import lateral_step_shift
 from behaviors.walk.zmp_preview import PreviewController, PreviewTracker, solve_dare
-from behaviors.walk_to_pose import WalkToPoseController
+from behaviors.walk_to_pose import WalkToPoseController, keep_clear
 from configs import CONFIG_DIR, ConfigError, load
 from configs.walk_schema import WalkConfig
 
@@ -231,6 +231,45 @@ def test_walk_to_pose_converges_on_a_kinematic_model(walk_config, start, target)
     assert abs(error[2]) < 1.5 * math.radians(spec.angle_tolerance_deg)
     # it slowed down before arriving
     assert speeds[-1] < 0.5 * max(speeds) or max(speeds) < 0.1
+
+
+def test_keep_clear_turns_the_approach_into_a_sidestep():
+    stop, reach = 0.4, 0.8
+    # straight at a robot at the stop distance: no approach left, all of it sideways (left)
+    assert np.allclose(keep_clear((0.2, 0.0), [(0.4, 0.0)], stop, reach), (0.0, 0.2))
+    # halfway into the influence: half of the approach taken out and given as a sidestep
+    assert np.allclose(keep_clear((0.2, 0.0), [(0.6, 0.0)], stop, reach), (0.1, 0.1))
+    # leaning right already: the sidestep goes right
+    assert keep_clear((0.2, -0.05), [(0.4, 0.0)], stop, reach)[1] < 0.0
+    # beyond the influence, walking away, or passing by: untouched
+    for obstacle, v in (((0.9, 0.0), (0.2, 0.0)), ((-0.5, 0.0), (0.2, 0.0)), ((0.0, 0.5), (0.2, 0.0))):
+        assert np.allclose(keep_clear(v, [obstacle], stop, reach), v)
+
+
+def test_walk_to_pose_goes_round_a_robot_in_its_way(walk_config):
+    spec, lim = walk_config.walk_to_pose, walk_config.walk.limits
+    controller = WalkToPoseController(spec, lim)
+    planner = FootstepPlanner(lim, walk_config.walk.stance.foot_separation_m,
+                              walk_config.walk.timing.step_duration_s)
+    obstacle, target = np.array([1.0, 0.02, 0.0]), np.array([2.0, 0.0, 0.0])
+    pose, dt = np.zeros(3), 0.02
+    steps_per_update = int(round(walk_config.walk.timing.step_duration_s / dt))
+    nearest = np.inf
+    for k in range(int(60.0 / dt)):
+        command = controller.command(pose, target)
+        command[:2] = keep_clear(command[:2], [relative(pose, obstacle)[:2]],
+                                 spec.obstacle_stop_m, spec.obstacle_influence_m)
+        planner.set_command(*command)
+        if k % steps_per_update == 0:
+            planner.velocity = planner.advance_velocity(planner.velocity)
+        v = planner.velocity
+        pose = compose(pose, (v[0] * dt, v[1] * dt, v[2] * dt))
+        nearest = min(nearest, float(np.hypot(*(pose[:2] - obstacle[:2]))))
+        if controller.arrived and not np.any(planner.velocity):
+            break
+    assert controller.arrived
+    # the walk's velocity follows the command a step late: a few centimetres inside
+    assert nearest > spec.obstacle_stop_m - 0.05
 
 
 # --- fall detection on synthetic IMU data -----------------------------------------------------------
