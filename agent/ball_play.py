@@ -98,6 +98,13 @@ def dribble_option(s: Situation, spec: BallPlaySpec) -> Option:
                   spec.dribble_utility)
 
 
+def straight_carry_option(s: Situation, spec: BallPlaySpec, note: str = "") -> Option:
+    """Carry the ball along the robot's heading (the front kick, kickable from most places)."""
+    heading = np.array([math.cos(s.pose[2]), math.sin(s.pose[2])])
+    return Option(DRIBBLE, s.ball + spec.dribble_distance_m * heading, spec.dribble_distance_m,
+                  spec.dribble_utility, note=note)
+
+
 def choose(s: Situation, spec: BallPlaySpec) -> tuple[Option, list[Option]]:
     """The best option and all those considered (best first)."""
     options = [o for o in [shot_option(s, spec), *pass_options(s, spec), dribble_option(s, spec)]

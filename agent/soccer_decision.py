@@ -26,7 +26,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from agent.ball_play import choose, kick_direction_deg, line_clear
+from agent.ball_play import choose, kick_direction_deg, line_clear, straight_carry_option
 from agent.keyframe_kick_decision import KeyframeKickOnce
 from agent.kick_decision import KickOnce
 from agent.roles import (ACTIVE, GOALKEEPER, active_player, goalkeeper_target, mate_is_passing,
@@ -97,6 +97,7 @@ class SoccerDecision:
     _say: str | None = field(default=None, repr=False)
     _last_say_s: float = field(default=-math.inf, repr=False)
     _situation: Situation | None = field(default=None, repr=False)
+    _refusal: tuple | None = field(default=None, repr=False)  # (time s, ball xy, direction deg)
 
     def __post_init__(self) -> None:
         if self.kicker not in KICKERS:
@@ -251,6 +252,12 @@ class SoccerDecision:
     def _start_kick(self, world: WorldModel, behaviors: BehaviorManager, s: Situation) -> None:
         option, options = choose(s, self.spec.ball_play)
         direction = kick_direction_deg(s, option.target)
+        refused = self._refused_here(world, s)
+        if refused is not None and abs(refused) > 1.0:  # (a refused straight carry: as chosen)
+            option = straight_carry_option(s, self.spec.ball_play,
+                                           f"straight ahead: {refused:.0f} deg was just refused")
+            options = [option] + options
+            direction = kick_direction_deg(s, option.target)
         reason = " > ".join(o.describe() for o in options)
         self.kicks.append(KickRecord(world.time_s, option.kind, tuple(float(v) for v in option.target),
                                      option.receiver, option.distance_m, round(direction, 1), reason))
@@ -297,7 +304,22 @@ class SoccerDecision:
         record.finished_s, record.kicked = world.time_s, kicked
         if dropped is not None:
             record.dropped = dropped
+        s = self._situation
+        refused = not kicked and dropped is None and s is not None and s.ball is not None
+        self._refusal = (world.time_s, s.ball.copy(), record.direction_deg) if refused else None
         self._state, self._sub = "play", None
+
+    def _refused_here(self, world: WorldModel, s: Situation) -> float | None:
+        """The direction (deg, robot frame) of a kick refused within `refusal_memory_s` with
+        the ball still within `refusal_ball_moved_m` of where it lay, else None."""
+        if self._refusal is None or s.ball is None:
+            return None
+        when, ball, direction = self._refusal
+        k = self.spec.kick
+        if (world.time_s - when > k.refusal_memory_s
+                or float(np.hypot(*(s.ball - ball))) > k.refusal_ball_moved_m):
+            return None
+        return direction
 
     def _pass_blocked(self) -> bool:
         """A pass not kicked yet whose line from the ball to its target an opponent has come

@@ -73,6 +73,13 @@ kick:
   settle_s: 0.4
   max_ball_sigma_m: 0.02
   give_up_s: 30.0
+  # A kick refused from where the player stands, with the ball already at its spot (so that no
+  # walk can help), was decided again at once: a carry at 48 deg was decided and refused every
+  # 0.64 s for 140 s (default match, seed 1, with the walks keeping clear of other robots). A
+  # kick refused this recently, the ball not moved, becomes a carry straight ahead (the front
+  # kick, whose spot a walk reaches).
+  refusal_memory_s: 3.0
+  refusal_ball_moved_m: 0.05
 
 say_every_s: 0.2
 # Supporters and the goalkeeper follow the ball; their places are updated in steps so that the

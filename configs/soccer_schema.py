@@ -89,6 +89,11 @@ class KickSettleSpec(Strict):
     settle_s: float = Field(ge=0)
     max_ball_sigma_m: float = Field(gt=0)
     give_up_s: float = Field(gt=0, description="a kick not done within this is abandoned")
+    refusal_memory_s: float = Field(ge=0, description="a kick refused this recently, the ball "
+                                    "still there, is not decided again: the ball is carried "
+                                    "straight ahead instead")
+    refusal_ball_moved_m: float = Field(gt=0, description="... unless the ball has moved this "
+                                        "far since")
 
 
 class SoccerSpec(Strict):

@@ -253,3 +253,33 @@ def test_players_walk_clear_of_the_other_robots_they_see(spec, monkeypatch):
     seen = kwargs["obstacles"](world)
     # facing +y: a teammate 1 m to the field's +y is 1 m ahead, the opponent at -x on the left
     assert np.allclose(seen, [(1.0, 0.0), (-1.5, -4.8), (0.0, 1.0)], atol=1e-9)
+
+
+def test_a_kick_just_refused_from_here_becomes_a_straight_carry(spec):
+    """With the ball already at its spot no walk helps, and the same kick decided again is
+    refused again: within refusal_memory_s, the ball not moved, the ball is carried straight
+    ahead instead; once the ball has moved the choice is the usual one."""
+    from types import SimpleNamespace
+
+    from agent.soccer_decision import SoccerDecision
+
+    world = SimpleNamespace(time_s=30.0)
+    s = situation(pose=(0.0, 0.0, math.radians(-50.0)), ball=(0.13, -0.15), number=3)
+    decision = SoccerDecision(spec, 3, (0.0, 0.0, 0.0))
+    decision._kicking = lambda world, behaviors: None
+    decision._situation = s
+    decision._start_kick(world, None, s)
+    first = decision.kicks[-1]
+    toward_goal = 50.0 + math.degrees(math.atan2(0.15, 4.5 - 0.13))
+    assert first.kind == "dribble" and first.direction_deg == pytest.approx(toward_goal, abs=0.1)
+    decision._end_kick(world, kicked=False)  # refused
+    world.time_s = 31.0
+    decision._start_kick(world, None, s)
+    assert decision.kicks[-1].direction_deg == pytest.approx(0.0, abs=1e-9)
+    assert "straight ahead" in decision.kicks[-1].reason
+    decision._end_kick(world, kicked=True)
+    moved = situation(pose=s.pose, ball=(0.3, -0.15), number=3)
+    decision._situation = moved
+    world.time_s = 31.5
+    decision._start_kick(world, None, moved)
+    assert abs(decision.kicks[-1].direction_deg) > 10.0
