@@ -97,7 +97,7 @@ class SoccerDecision:
     _say: str | None = field(default=None, repr=False)
     _last_say_s: float = field(default=-math.inf, repr=False)
     _situation: Situation | None = field(default=None, repr=False)
-    _refusal: tuple | None = field(default=None, repr=False)  # (time s, ball xy, direction deg)
+    _refusals: list = field(default_factory=list, repr=False)  # (time s, ball xy, direction deg)
 
     def __post_init__(self) -> None:
         if self.kicker not in KICKERS:
@@ -252,11 +252,12 @@ class SoccerDecision:
     def _start_kick(self, world: WorldModel, behaviors: BehaviorManager, s: Situation) -> None:
         option, options = choose(s, self.spec.ball_play)
         direction = kick_direction_deg(s, option.target)
-        refused = self._refused_here(world, s)
-        if refused is not None and abs(refused) > 1.0:  # (a refused straight carry: as chosen)
-            option = straight_carry_option(s, self.spec.ball_play,
-                                           f"straight ahead: {refused:.0f} deg was just refused")
-            options = [option] + options
+        refused = self._recent_refusals(world, s)
+        if refused:
+            option, options = self._other_than(refused, options, s)
+            if option is None:  # every option was just refused from here: wait
+                behaviors.request("stand")
+                return
             direction = kick_direction_deg(s, option.target)
         reason = " > ".join(o.describe() for o in options)
         self.kicks.append(KickRecord(world.time_s, option.kind, tuple(float(v) for v in option.target),
@@ -280,8 +281,10 @@ class SoccerDecision:
             return
         self._sub.decide(world, behaviors)
         over = self._sub.finished and behaviors.current.done()
-        if over or world.time_s - self._sub_started > self.spec.kick.give_up_s:
-            self._end_kick(world, bool(over and self._sub_kicked(behaviors)))
+        if over:
+            self._end_kick(world, self._sub_kicked(behaviors))
+        elif world.time_s - self._sub_started > self.spec.kick.give_up_s:
+            self._end_kick(world, False, f"not done within {self.spec.kick.give_up_s:g} s")
 
     def fell(self, world: WorldModel, behaviors: BehaviorManager) -> None:
         """Called by FallGuard when this player falls: a kick in progress is over (a walk
@@ -305,21 +308,38 @@ class SoccerDecision:
         if dropped is not None:
             record.dropped = dropped
         s = self._situation
-        refused = not kicked and dropped is None and s is not None and s.ball is not None
-        self._refusal = (world.time_s, s.ball.copy(), record.direction_deg) if refused else None
+        if kicked:
+            self._refusals.clear()
+        elif dropped is None and s is not None and s.ball is not None:  # refused
+            self._refusals.append((world.time_s, s.ball.copy(), record.direction_deg))
         self._state, self._sub = "play", None
 
-    def _refused_here(self, world: WorldModel, s: Situation) -> float | None:
-        """The direction (deg, robot frame) of a kick refused within `refusal_memory_s` with
-        the ball still within `refusal_ball_moved_m` of where it lay, else None."""
-        if self._refusal is None or s.ball is None:
-            return None
-        when, ball, direction = self._refusal
+    def _recent_refusals(self, world: WorldModel, s: Situation) -> list[float]:
+        """The directions (deg, robot frame) of the kicks refused within `refusal_memory_s`
+        with the ball still within `refusal_ball_moved_m` of where it lay."""
         k = self.spec.kick
-        if (world.time_s - when > k.refusal_memory_s
-                or float(np.hypot(*(s.ball - ball))) > k.refusal_ball_moved_m):
-            return None
-        return direction
+        self._refusals = [r for r in self._refusals if s.ball is not None
+                          and world.time_s - r[0] <= k.refusal_memory_s
+                          and float(np.hypot(*(s.ball - r[1]))) <= k.refusal_ball_moved_m]
+        return [direction for _, _, direction in self._refusals]
+
+    def _other_than(self, refused: list[float], options: list, s: Situation):
+        """(the best option, all) among those more than `refusal_same_deg` from every refused
+        direction, a carry straight ahead among them (unless it goes back toward the own
+        goal); (None, []) when none is left."""
+        k, b = self.spec.kick, self.spec.ball_play
+        note = "straight ahead: " + ", ".join(f"{d:.0f}" for d in refused) + " deg just refused"
+        carry = straight_carry_option(s, b, note)
+        heading = np.array([math.cos(s.pose[2]), math.sin(s.pose[2])])
+        candidates = options + ([carry] if s.forward(heading) >= 0.0 else [])
+
+        def fresh(option) -> bool:
+            direction = kick_direction_deg(s, option.target)
+            return all(abs(wrap_angle(math.radians(direction - d))) > math.radians(k.refusal_same_deg)
+                       for d in refused)
+
+        left = sorted((o for o in candidates if fresh(o)), key=lambda o: -o.utility)
+        return (left[0], left) if left else (None, [])
 
     def _pass_blocked(self) -> bool:
         """A pass not kicked yet whose line from the ball to its target an opponent has come

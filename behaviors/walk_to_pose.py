@@ -38,16 +38,24 @@ PoseEstimate = Callable[["WorldModel"], tuple[float, float, float]]
 Obstacles = Callable[["WorldModel"], list]
 
 
-def keep_clear(velocity_xy, obstacles, stop_m: float, influence_m: float) -> np.ndarray:
+def keep_clear(velocity_xy, obstacles, stop_m: float, influence_m: float,
+               target_xy=None) -> np.ndarray:
     """The walk velocity (vx, vy m/s, robot frame) with its approach to each obstacle (x, y m,
     robot frame) nearer than `influence_m` reduced linearly to none at `stop_m`; what is taken
     out goes sideways round the obstacle, on the side the velocity already leans to (left when
-    it heads straight at it). Moving away or past an obstacle is left as it is."""
+    it heads straight at it), and the speed never grows. Moving away or past an obstacle is
+    left as it is. With `target_xy` (robot frame), obstacles beyond the target are ignored, and
+    one within `stop_m` of the target is only not approached: going round it would circle the
+    target for ever."""
     v = np.array(velocity_xy, dtype=float)
+    speed = float(np.hypot(*v))
+    target = None if target_xy is None else np.asarray(target_xy, dtype=float)[:2]
     for obstacle in obstacles:
         o = np.asarray(obstacle, dtype=float)[:2]
         distance = float(np.hypot(*o))
         if distance >= influence_m or distance < 1e-9:
+            continue
+        if target is not None and distance > float(np.hypot(*target)):
             continue
         toward = o / distance
         approach = float(v @ toward)
@@ -55,14 +63,12 @@ def keep_clear(velocity_xy, obstacles, stop_m: float, influence_m: float) -> np.
             continue
         kept = min(max((distance - stop_m) / (influence_m - stop_m), 0.0), 1.0)
         removed = (1.0 - kept) * approach
-        left = np.array([-toward[1], toward[0]])
-        v += removed * ((1.0 if v @ left >= 0.0 else -1.0) * left - toward)
-    return v
-
-
-def field_pose(world: "WorldModel") -> tuple[float, float, float]:
-    """The world model's self-localisation (field frame), for ``pose_estimate=field_pose``."""
-    return tuple(float(v) for v in world.pose)
+        v -= removed * toward
+        if target is None or float(np.hypot(*(target - o))) > stop_m:
+            left = np.array([-toward[1], toward[0]])
+            v += removed * (1.0 if v @ left >= 0.0 else -1.0) * left
+    grown = float(np.hypot(*v))
+    return v * (speed / grown) if grown > speed > 0.0 else v
 
 
 class WalkToPoseController:
@@ -153,11 +159,13 @@ class WalkToPose(Behavior):
         return {"vx": float(c[0]), "vy": float(c[1]), "omega": float(c[2])}
 
     def step(self, world: "WorldModel") -> np.ndarray:
-        command = self.controller.command(self.estimate(world), self.target)
+        estimate = self.estimate(world)
+        command = self.controller.command(estimate, self.target)
         if self.obstacles is not None:
             s = self.active_spec
+            target = relative(np.asarray(estimate, float), self.target)[:2]
             command[:2] = keep_clear(command[:2], self.obstacles(world), s.obstacle_stop_m,
-                                     s.obstacle_influence_m)
+                                     s.obstacle_influence_m, target)
         self.last_command = command
         self.walk.set_command(*command)
         return self.walk.step(world)

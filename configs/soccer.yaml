@@ -75,11 +75,14 @@ kick:
   give_up_s: 30.0
   # A kick refused from where the player stands, with the ball already at its spot (so that no
   # walk can help), was decided again at once: a carry at 48 deg was decided and refused every
-  # 0.64 s for 140 s (default match, seed 1, with the walks keeping clear of other robots). A
-  # kick refused this recently, the ball not moved, becomes a carry straight ahead (the front
-  # kick, whose spot a walk reaches).
+  # 0.64 s for 140 s (default match, seed 1, with the walks keeping clear of other robots).
+  # Within refusal_memory_s of a refusal, the ball not moved, the best option more than
+  # refusal_same_deg from the refused directions is decided instead, a carry straight ahead
+  # (the front kick, whose spot a walk reaches) among them unless it goes back toward the own
+  # goal; with none left the player stands until the memory has passed.
   refusal_memory_s: 3.0
   refusal_ball_moved_m: 0.05
+  refusal_same_deg: 10.0
 
 say_every_s: 0.2
 # Supporters and the goalkeeper follow the ball; their places are updated in steps so that the

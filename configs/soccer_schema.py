@@ -90,10 +90,12 @@ class KickSettleSpec(Strict):
     max_ball_sigma_m: float = Field(gt=0)
     give_up_s: float = Field(gt=0, description="a kick not done within this is abandoned")
     refusal_memory_s: float = Field(ge=0, description="a kick refused this recently, the ball "
-                                    "still there, is not decided again: the ball is carried "
-                                    "straight ahead instead")
+                                    "still there, is not decided again: the best other option "
+                                    "is (a carry straight ahead among them)")
     refusal_ball_moved_m: float = Field(gt=0, description="... unless the ball has moved this "
                                         "far since")
+    refusal_same_deg: float = Field(ge=0, description="a kick this near a refused direction "
+                                    "counts as the same kick")
 
 
 class SoccerSpec(Strict):

@@ -1,8 +1,9 @@
 """Agents stepped in a worker process, so that a match's agents think on both cores.
 
-The physics of a match runs in the main process and cannot overlap with the agents' cycle (an
-agent's Action is applied in the physics step that follows its Perception). What can run at
-once are the agents themselves: each is independent of the others within a cycle (they talk
+The physics of a match runs in the main process and, in the exact game, cannot overlap with
+the agents' cycle (an agent's Action is applied in the physics step that follows its
+Perception; `Simulation.pipelined` trades that for speed). What can run at once are the agents
+themselves: each is independent of the others within a cycle (they talk
 only through `say`, delivered after the cycle). An :class:`AgentHost` is a worker process
 holding some of the agents; every cycle the simulation sends it their Perceptions, steps the
 agents it keeps at home meanwhile, and collects the Actions. The result is the same, to the
@@ -17,6 +18,7 @@ from __future__ import annotations
 
 import logging
 import multiprocessing
+import signal
 import traceback
 from dataclasses import dataclass, field
 from typing import Any, Callable
@@ -29,6 +31,8 @@ from agent.interface import Action, FootForce, Perception, SeenPlayer, Vision
 log = logging.getLogger(__name__)
 
 AgentFactory = Callable[..., Any]
+
+STOP_TIMEOUT_S = 10.0  # how long closing waits for the worker's last answer and its exit
 
 
 @dataclass
@@ -69,12 +73,13 @@ class AgentHost:
     def __init__(self, builds: dict[int, tuple[AgentFactory, tuple]], name: str = "agents") -> None:
         context = multiprocessing.get_context("spawn")  # no fork of a PyBullet client
         self._conn, child = context.Pipe()
-        self.process = context.Process(target=_serve, args=(child, builds), name=name,
-                                       daemon=True)
+        self.process = context.Process(target=_serve, args=(child, builds, _log_level()),
+                                       name=name, daemon=True)
         self.process.start()
         child.close()
         self.agents = {key: RemoteAgent(self, key) for key in builds}
         self._ready = False
+        self._outstanding = False  # a step sent whose replies are not read yet
 
     def send(self, perceptions: dict[int, Perception]) -> None:
         """Start one cycle of the agents whose Perceptions are given (keyed as built)."""
@@ -83,32 +88,40 @@ class AgentHost:
             self._conn.send(("step", {key: pack(p) for key, p in perceptions.items()}))
         except OSError:  # a broken pipe: the process is gone
             raise self._exited() from None
+        self._outstanding = True
 
     def receive(self) -> dict[int, Reply]:
         """The replies to the last :meth:`send`; kick records are mirrored on the way."""
         replies = self._recv("replies")
+        self._outstanding = False
         for key, reply in replies.items():
             if reply.kicks is not None:
                 _update_in_place(self.agents[key].decision.kicks, reply.kicks)
         return replies
 
     def close(self) -> None:
-        """Fetch the agents' stage times and error counts, then stop the process."""
-        if not self.process.is_alive():
-            return
+        """Fetch the agents' stage times and error counts, then stop the process (whatever
+        state it is in: a failed worker is only warned about, a hung one terminated)."""
         try:
-            self._wait_ready()
-            self._conn.send(("stats", None))
-            for key, (times, errors) in self._recv("stats").items():
-                self.agents[key].times, self.agents[key].decision_errors = times, errors
-            self._conn.send(("stop", None))
-        except AgentHostError as error:
-            log.warning("%s", error)
+            if self.process.is_alive():
+                self._wait_ready()
+                if self._outstanding:  # interrupted between send and receive
+                    self.receive()
+                self._conn.send(("stats", None))
+                if not self._conn.poll(STOP_TIMEOUT_S):
+                    raise AgentHostError(f"the agent process {self.process.name} did not answer "
+                                         f"within {STOP_TIMEOUT_S:g} s")
+                for key, (times, errors) in self._recv("stats").items():
+                    self.agents[key].times, self.agents[key].decision_errors = times, errors
+                self._conn.send(("stop", None))
+        except (AgentHostError, OSError) as error:
+            log.warning("%s (its agents' stage times are lost)", error)
         finally:
             self._conn.close()
-            self.process.join(timeout=10.0)
+            self.process.join(timeout=STOP_TIMEOUT_S)
             if self.process.is_alive():
                 self.process.terminate()
+                self.process.join()
 
     def _wait_ready(self) -> None:
         if not self._ready:
@@ -116,7 +129,7 @@ class AgentHost:
             self._ready = True
 
     def _exited(self) -> AgentHostError:
-        self.process.join(timeout=5.0)
+        self.process.join(timeout=STOP_TIMEOUT_S)
         return AgentHostError(f"the agent process {self.process.name} exited "
                               f"(exit code {self.process.exitcode})")
 
@@ -128,7 +141,8 @@ class AgentHost:
         if kind == "failed":
             raise AgentHostError(f"the agent process {self.process.name} failed:\n{payload}")
         if kind != expected:
-            raise AgentHostError(f"the agent process sent {kind!r}, {expected!r} expected")
+            raise AgentHostError(f"the agent process {self.process.name} sent {kind!r}, "
+                                 f"{expected!r} expected")
         return payload
 
 
@@ -140,28 +154,38 @@ def _update_in_place(mirror: list, records: list) -> None:
     mirror.extend(records[len(mirror):])
 
 
-def _serve(conn, builds: dict[int, tuple[AgentFactory, tuple]]) -> None:
-    """The worker: build the agents, then answer step / stats / stop messages."""
+def _log_level() -> int:
+    return logging.getLogger().getEffectiveLevel()
+
+
+def _serve(conn, builds: dict[int, tuple[AgentFactory, tuple]], log_level: int) -> None:
+    """The worker: build the agents, then answer step / stats / stop messages. Ctrl-C is the
+    main process's to handle (it stops this one); anything that goes wrong here is sent back
+    with its traceback."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    logging.basicConfig(level=log_level, format="%(levelname)s %(name)s: %(message)s")
     try:
         agents = {key: factory(*args) for key, (factory, args) in builds.items()}
+        conn.send(("ready", None))
+        sent_kicks: dict[int, tuple] = {}
+        while True:
+            try:
+                kind, payload = conn.recv()
+            except EOFError:  # the main process is gone
+                return
+            if kind == "step":
+                conn.send(("replies", {key: _step(agents[key], unpack(packed), key, sent_kicks)
+                                       for key, packed in payload.items()}))
+            elif kind == "stats":
+                conn.send(("stats", {key: (agent.times, agent.decision_errors)
+                                     for key, agent in agents.items()}))
+            else:
+                return
     except Exception:
-        conn.send(("failed", traceback.format_exc()))
-        return
-    conn.send(("ready", None))
-    sent_kicks: dict[int, tuple] = {}
-    while True:
         try:
-            kind, payload = conn.recv()
-        except EOFError:  # the main process is gone
-            return
-        if kind == "step":
-            conn.send(("replies", {key: _step(agents[key], unpack(packed), key, sent_kicks)
-                                   for key, packed in payload.items()}))
-        elif kind == "stats":
-            conn.send(("stats", {key: (agent.times, agent.decision_errors)
-                                 for key, agent in agents.items()}))
-        else:
-            return
+            conn.send(("failed", traceback.format_exc()))
+        except OSError:
+            pass
 
 
 def _step(agent, perception: Perception, key: int, sent_kicks: dict[int, tuple]) -> Reply:

@@ -54,8 +54,10 @@ class MatchSettings:
     opponent: str | None = None  # the second team's kicker; configs/match.yaml's if None
     params: Path | None = None  # the omnidirectional kick's parameter file
     kickers: tuple[str, str] | None = None  # both teams' kickers (left, right); overrides opponent
-    agent_processes: int | None = None  # processes stepping the agents; configs/match.yaml's if None
-    pipelined: bool | None = None  # physics beside the agents, actions one cycle late; the config's if None
+    # Processes stepping the agents, and whether the physics runs beside them (each Action one
+    # cycle late); None: configs/match.yaml's.
+    agent_processes: int | None = None
+    pipelined: bool | None = None
 
 
 def load_agent_config(sim: SimSpec) -> AgentConfig:
@@ -123,20 +125,27 @@ def build(settings: MatchSettings) -> tuple[Simulation, MatchSpec]:
         slot = k % (processes - 1) + 1 if pipelined else k % processes
         if settings.with_agents and slot:
             builds[slot - 1][k] = (soccer_agent, (agent_config, soccer, number, pose, kicker))
-    hosted = {}
-    for n, batch in enumerate(builds):
-        if batch:
-            hosted.update(AgentHost(batch, name=f"agents-{n + 1}").agents)
-    for k, (team, side, number, pose, kicker) in enumerate(seats):
-        agent = hosted.get(k)
-        if agent is None and settings.with_agents:
-            agent = soccer_agent(agent_config, soccer, number, pose, kicker)
-        simulation.add_player(team, number, side, pose, start_angles, agent)
-    simulation.pipelined = pipelined and settings.with_agents
-    if not settings.with_agents:  # raw stepping holds the start posture
-        for player in simulation.players:
-            player.robot.command(agent_config.stand.posture_rad)
-    simulation.world.place_ball((0.0, 0.0))
+    hosts: list[AgentHost] = []
+    try:
+        for n, batch in enumerate(builds):
+            if batch:
+                hosts.append(AgentHost(batch, name=f"agents-{n + 1}"))
+        hosted = {k: agent for host in hosts for k, agent in host.agents.items()}
+        for k, (team, side, number, pose, kicker) in enumerate(seats):
+            agent = hosted.get(k)
+            if agent is None and settings.with_agents:
+                agent = soccer_agent(agent_config, soccer, number, pose, kicker)
+            simulation.add_player(team, number, side, pose, start_angles, agent)
+        simulation.pipelined = pipelined and settings.with_agents
+        if not settings.with_agents:  # raw stepping holds the start posture
+            for player in simulation.players:
+                player.robot.command(agent_config.stand.posture_rad)
+        simulation.world.place_ball((0.0, 0.0))
+    except BaseException:  # no worker process or PyBullet client left behind
+        for host in hosts:
+            host.close()
+        simulation.close()
+        raise
     return simulation, match_spec
 
 
@@ -144,17 +153,17 @@ def play(settings: MatchSettings, progress=print) -> dict:
     """Play one match and return its JSON-ready result (events and summary)."""
     simulation, match_spec = build(settings)
     recorder = None
-    if settings.record is not None:
-        from sim.recorder import Recorder
-
-        recorder = Recorder(settings.record, simulation.world, match_spec.record_fps,
-                            tuple(match_spec.record_size))
     next_report = match_spec.progress_every_s
     judge = PlayJudge(match_spec.pass_success_m, match_spec.pass_watch_s, match_spec.rolling_mps)
     printed = 0
     memory = MemoryTrace(match_spec.memory_warm_up_s, pids=simulation.agent_process_ids())
     wall_start = time.perf_counter()
     try:
+        if settings.record is not None:
+            from sim.recorder import Recorder
+
+            recorder = Recorder(settings.record, simulation.world, match_spec.record_fps,
+                                tuple(match_spec.record_size))
         referee = simulation.referee
         while not referee.finished and (settings.duration_s is None
                                         or referee.game_time_s < settings.duration_s - 1e-9):

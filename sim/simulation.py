@@ -273,7 +273,11 @@ class Simulation:
 
     def close(self) -> None:
         """Stop the agent processes (their agents' stage times are fetched first) and the
-        world."""
-        for host in {p.agent.host for p in self.players if isinstance(p.agent, RemoteAgent)}:
-            host.close()
-        self.world.close()
+        world, each whatever happens to the others."""
+        hosts = sorted({p.agent.host for p in self.players if isinstance(p.agent, RemoteAgent)},
+                       key=lambda host: host.process.name)
+        try:
+            for host in hosts:
+                host.close()
+        finally:
+            self.world.close()

@@ -168,3 +168,26 @@ def test_pipelined_actions_act_one_cycle_late(spl_field, sim_spec, stand_angles,
         simulation.close()
     expected = [stand_angles[0], 0.01, 0.02] if pipelined else [0.01, 0.02, 0.03]
     assert seen == [(pytest.approx(e), pytest.approx(e)) for e in expected]
+
+
+def test_closing_between_send_and_receive_still_fetches_the_stage_times(stand_angles):
+    host = AgentHost({0: (Replay, (stand_angles,))})
+    host.send({0: None})  # the agent gets None: it only counts
+    host.close()  # e.g. interrupted before the replies were read
+    assert host.agents[0].decision_errors == 0 and host.agents[0].times is None
+    assert not host.process.is_alive()
+
+
+class NoStats(Replay):
+    def __getattribute__(self, name):
+        if name == "times":
+            raise AttributeError("no stage times here")
+        return super().__getattribute__(name)
+
+
+def test_a_failure_outside_the_agents_step_is_reported_not_raised_on_close(stand_angles, caplog):
+    host = AgentHost({0: (NoStats, (stand_angles,))})
+    host.send({0: None})
+    assert host.receive()[0].error is None
+    host.close()
+    assert "no stage times here" in caplog.text and not host.process.is_alive()

@@ -255,31 +255,60 @@ def test_players_walk_clear_of_the_other_robots_they_see(spec, monkeypatch):
     assert np.allclose(seen, [(1.0, 0.0), (-1.5, -4.8), (0.0, 1.0)], atol=1e-9)
 
 
-def test_a_kick_just_refused_from_here_becomes_a_straight_carry(spec):
+def test_a_kick_just_refused_from_here_is_not_decided_again(spec):
     """With the ball already at its spot no walk helps, and the same kick decided again is
-    refused again: within refusal_memory_s, the ball not moved, the ball is carried straight
-    ahead instead; once the ball has moved the choice is the usual one."""
+    refused again: within refusal_memory_s, the ball not moved, the best other option is
+    decided (a carry straight ahead among them); a carry straight ahead refused as well leaves
+    nothing: the player waits. Once the ball has moved, or the memory has passed, the choice
+    is the usual one again."""
     from types import SimpleNamespace
 
     from agent.soccer_decision import SoccerDecision
 
+    requests = []
+    behaviors = SimpleNamespace(request=lambda name, **kwargs: requests.append(name))
     world = SimpleNamespace(time_s=30.0)
     s = situation(pose=(0.0, 0.0, math.radians(-50.0)), ball=(0.13, -0.15), number=3)
     decision = SoccerDecision(spec, 3, (0.0, 0.0, 0.0))
     decision._kicking = lambda world, behaviors: None
     decision._situation = s
-    decision._start_kick(world, None, s)
-    first = decision.kicks[-1]
+
+    def decide_at(time_s, situation_now=s):
+        world.time_s = time_s
+        decision._situation = situation_now
+        before = len(decision.kicks)
+        decision._start_kick(world, behaviors, situation_now)
+        return decision.kicks[-1] if len(decision.kicks) > before else None
+
     toward_goal = 50.0 + math.degrees(math.atan2(0.15, 4.5 - 0.13))
+    first = decide_at(30.0)
     assert first.kind == "dribble" and first.direction_deg == pytest.approx(toward_goal, abs=0.1)
     decision._end_kick(world, kicked=False)  # refused
-    world.time_s = 31.0
-    decision._start_kick(world, None, s)
-    assert decision.kicks[-1].direction_deg == pytest.approx(0.0, abs=1e-9)
-    assert "straight ahead" in decision.kicks[-1].reason
-    decision._end_kick(world, kicked=True)
+    second = decide_at(31.0)
+    assert second.direction_deg == pytest.approx(0.0, abs=1e-9)
+    assert "straight ahead: 52 deg just refused" in second.reason
+    decision._end_kick(world, kicked=False)  # refused too: nothing left, the player waits
+    requests.clear()
+    assert decide_at(31.5) is None and requests == ["stand"]
+    # the ball moved: the usual choice
     moved = situation(pose=s.pose, ball=(0.3, -0.15), number=3)
-    decision._situation = moved
-    world.time_s = 31.5
-    decision._start_kick(world, None, moved)
-    assert abs(decision.kicks[-1].direction_deg) > 10.0
+    assert abs(decide_at(32.0, moved).direction_deg) > 10.0
+    decision._end_kick(world, kicked=False)
+    # the memory passed: the usual choice
+    later = decide_at(32.0 + spec.kick.refusal_memory_s + 0.1, moved)
+    assert later.direction_deg == pytest.approx(decision.kicks[-2].direction_deg, abs=0.5)
+
+
+def test_a_carry_straight_ahead_is_no_option_when_it_goes_back(spec):
+    from types import SimpleNamespace
+
+    from agent.soccer_decision import SoccerDecision
+
+    world = SimpleNamespace(time_s=10.0)
+    s = situation(pose=(-3.0, 0.0, math.pi), ball=(-3.2, 0.0), number=3)  # facing its own goal
+    decision = SoccerDecision(spec, 3, (0.0, 0.0, 0.0))
+    decision._kicking = lambda world, behaviors: None
+    decision._situation = s
+    decision._refusals.append((9.5, np.array([-3.2, 0.0]), 180.0))
+    decision._start_kick(world, SimpleNamespace(request=lambda name, **kw: None), s)
+    assert not decision.kicks or "straight ahead" not in decision.kicks[-1].reason

@@ -244,6 +244,13 @@ def test_keep_clear_turns_the_approach_into_a_sidestep():
     # beyond the influence, walking away, or passing by: untouched
     for obstacle, v in (((0.9, 0.0), (0.2, 0.0)), ((-0.5, 0.0), (0.2, 0.0)), ((0.0, 0.5), (0.2, 0.0))):
         assert np.allclose(keep_clear(v, [obstacle], stop, reach), v)
+    # a robot beyond the target does not matter; one at the target is not circled round
+    assert np.allclose(keep_clear((0.2, 0.0), [(0.5, 0.0)], stop, reach, (0.3, 0.0)), (0.2, 0.0))
+    assert np.allclose(keep_clear((0.2, 0.0), [(0.4, 0.0)], stop, reach, (0.4, 0.1)), (0.0, 0.0))
+    # the sidestep never makes the walk faster
+    for v in ((0.2, 0.05), (0.1, -0.1), (0.3, 0.0)):
+        out = keep_clear(v, [(0.5, 0.05), (0.45, -0.1)], stop, reach)
+        assert np.hypot(*out) <= np.hypot(*v) + 1e-12
 
 
 def test_walk_to_pose_goes_round_a_robot_in_its_way(walk_config):
@@ -258,7 +265,8 @@ def test_walk_to_pose_goes_round_a_robot_in_its_way(walk_config):
     for k in range(int(60.0 / dt)):
         command = controller.command(pose, target)
         command[:2] = keep_clear(command[:2], [relative(pose, obstacle)[:2]],
-                                 spec.obstacle_stop_m, spec.obstacle_influence_m)
+                                 spec.obstacle_stop_m, spec.obstacle_influence_m,
+                                 relative(pose, target)[:2])
         planner.set_command(*command)
         if k % steps_per_update == 0:
             planner.velocity = planner.advance_velocity(planner.velocity)

@@ -39,8 +39,9 @@ def play_one(job: dict) -> dict:
     kickers = (measured, other) if side == "left" else (other, measured)
     summary = play(MatchSettings(field=job["field"], team_size=job["team_size"], seed=job["seed"],
                                  halves=job["halves"], half_duration_s=job["half_duration_s"],
-                                 kickers=kickers, quiet=True,  # the exact game, in one process:
-                                 agent_processes=1, pipelined=False))["summary"]  # (the matches run side by side)
+                                 kickers=kickers, quiet=True,
+                                 # the exact game, in one process (the matches run side by side)
+                                 agent_processes=1, pipelined=False))["summary"]
     passes = summary["passes_by_side"]
     return {"seed": job["seed"], "measured_side": side,
             "goals_for": summary["score"][side], "goals_against": summary["score"][opposite],

@@ -40,7 +40,7 @@ def add_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--agent-processes", type=positive_int, default=None, metavar="N",
                         help="processes stepping the agents, this one included (default from "
                              "configs/match.yaml; 1: all in this one; the game is the same)")
-    parser.add_argument("--pipelined", action="store_true", default=None,
+    parser.add_argument("--pipelined", action=argparse.BooleanOptionalAction, default=None,
                         help="the physics runs while the agents think, each Action acting one "
                              "cycle (20 ms) late: faster, and not the same game (default from "
                              "configs/match.yaml)")
