@@ -108,7 +108,9 @@ class Simulation:
 
         With `pipelined` (every agent hosted), the physics of this cycle runs while the hosted
         agents think, on the targets they sent the cycle before: each Action then acts one
-        cycle (20 ms) after its Perception, instead of at once; a different game, faster."""
+        cycle (20 ms) after its Perception, instead of at once; a different game, faster. (A
+        beam asked in the last cycle of a play mode that allows it arrives when the next one
+        does not, and is refused.)"""
         t0 = time.perf_counter()
         snapshot = self._snapshot()
         hosted = self._send_hosted(snapshot)
