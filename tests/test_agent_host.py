@@ -191,3 +191,39 @@ def test_a_failure_outside_the_agents_step_is_reported_not_raised_on_close(stand
     assert host.receive()[0].error is None
     host.close()
     assert "no stage times here" in caplog.text and not host.process.is_alive()
+
+
+class Kicker(Replay):
+    """Decides a pass at its 2nd cycle and sees it played at its 4th (as SoccerDecision does)."""
+
+    def __init__(self, targets):
+        super().__init__(targets)
+        from agent.soccer_decision import KickRecord
+
+        self.decision = type("Decision", (), {})()
+        self.decision.kicks = []
+        self._record = KickRecord(0.04, "pass", (1.0, 0.0), 2, 1.0, 0.0, "pass to #2")
+
+    def step(self, perception):
+        action = super().step(perception)
+        if self.cycles == 2:
+            self.decision.kicks.append(self._record)
+        if self.cycles == 4:
+            self._record.finished_s, self._record.kicked = 0.08, True
+        return action
+
+
+def test_kick_records_are_mirrored_and_keep_their_identity(stand_angles):
+    host = AgentHost({0: (Kicker, (stand_angles,))})
+    try:
+        mirror = host.agents[0].decision.kicks
+        seen, watched = [], None
+        for _ in range(5):
+            host.send({0: None})
+            host.receive()
+            seen.append([(r.kind, r.kicked) for r in mirror])
+            watched = watched or (mirror[0] if mirror else None)  # as the judge holds a pass
+        assert seen == [[], [("pass", None)], [("pass", None)], [("pass", True)], [("pass", True)]]
+        assert watched.kicked is True and watched.finished_s == 0.08  # updated in place
+    finally:
+        host.close()
