@@ -98,9 +98,12 @@ def dribble_option(s: Situation, spec: BallPlaySpec) -> Option:
                   spec.dribble_utility)
 
 
-def straight_carry_option(s: Situation, spec: BallPlaySpec, note: str = "") -> Option:
-    """Carry the ball along the robot's heading (the front kick, kickable from most places)."""
+def straight_carry_option(s: Situation, spec: BallPlaySpec, note: str = "") -> Option | None:
+    """Carry the ball along the robot's heading (the front kick, kickable from most places);
+    None when that goes back toward the own goal."""
     heading = np.array([math.cos(s.pose[2]), math.sin(s.pose[2])])
+    if s.forward(heading) < 0.0:
+        return None
     return Option(DRIBBLE, s.ball + spec.dribble_distance_m * heading, spec.dribble_distance_m,
                   spec.dribble_utility, note=note)
 

@@ -330,8 +330,7 @@ class SoccerDecision:
         k, b = self.spec.kick, self.spec.ball_play
         note = "straight ahead: " + ", ".join(f"{d:.0f}" for d in refused) + " deg just refused"
         carry = straight_carry_option(s, b, note)
-        heading = np.array([math.cos(s.pose[2]), math.sin(s.pose[2])])
-        candidates = options + ([carry] if s.forward(heading) >= 0.0 else [])
+        candidates = options + ([carry] if carry is not None else [])
 
         def fresh(option) -> bool:
             direction = kick_direction_deg(s, option.target)
