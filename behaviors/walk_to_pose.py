@@ -71,6 +71,11 @@ def keep_clear(velocity_xy, obstacles, stop_m: float, influence_m: float,
     return v * (speed / grown) if grown > speed > 0.0 else v
 
 
+def field_pose(world: "WorldModel") -> tuple[float, float, float]:
+    """The world model's self-localisation (field frame), for ``pose_estimate=field_pose``."""
+    return tuple(float(v) for v in world.pose)
+
+
 class WalkToPoseController:
     """Walk command from the pose error; pure function of the poses and its arrived flag."""
 
