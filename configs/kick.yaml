@@ -47,6 +47,12 @@ phases:
   # edge. With 1.3 s: 1 fall (#3 at +45), the kicks themselves the same.
   unraise_s: 1.3
   unraise_foot_share: 0.45  # the foot goes down first; the CoM moves only once it is down
+  # ... or once its sole carries this load (N, foot force sensors), if that is sooner: with the
+  # body tilted toward it after a walk, the foot met the ground before its plan did, and the
+  # rest of its way down pushed the robot over the support foot's outer edge (bench kick,
+  # seed 0: 3 falls in 150, each after a walk, each as the foot landed). The rest of the way
+  # down is then spread over the CoM's move.
+  touchdown_load_n: 8.0
   lift_height_m: 0.04
   pelvis_height_m: 0.21 # above the support sole in single support (stand: 0.229): more reach
   command_lead_s: 0.02  # the servos lag their targets: send each target this much earlier
@@ -73,6 +79,11 @@ stability:
 
 planning:
   candidate_orientations_deg: [0, 90, -90, 180]   # front, left side, right side, heel
+  # A side face strikes only kicks at least this far from the foot's forward axis: at 45 deg
+  # the inner side (the foot turned 45 deg outward) kicked 0.3 to 0.9 m and 0.2 to 80 deg off
+  # (bench kick, seed 0: #2 and #3 toward +45, 13 kicks; the front face after a walk: 1.1 to
+  # 1.8 m, within 3.9 deg). The ball spots switch faces between 52.5 and 55 deg (reposition).
+  side_face_min_deg: 50.0
   # Where the curve does not fit the leg's workspace, it is shortened: a and b (and the Kick
   # phase's duration, so that the foot keeps its speed) are scaled by these factors in turn.
   run_scales: [1.0, 0.75, 0.5, 0.35, 0.25]
@@ -164,7 +175,7 @@ reposition:
     # outside both areas and the kick was refused after every walk (bench pass, +-60 deg).
     # The change of face is kept away from 45 deg, where the heading's drift during the walk
     # would make a kick asked at 45 deg flip between the two spots.
-    - {inward_deg: 52.5, x: 0.19, y: 0.02}
+    - {inward_deg: 52.5, x: 0.19, y: 0.03}
     - {inward_deg: 55, x: 0.155, y: -0.03}
     - {inward_deg: 60, x: 0.16, y: -0.02}
     - {inward_deg: 75, x: 0.165, y: 0.02}

@@ -60,6 +60,9 @@ class Phases(Strict):
     unraise_s: float = Field(gt=0)
     unraise_foot_share: float = Field(gt=0, lt=1, description="of UnRaise spent putting the foot "
                                       "down before the CoM moves back between the feet")
+    touchdown_load_n: float = Field(gt=0, description=(
+        "a kicking foot's sole load (N) that ends its way down in UnRaise early: the CoM then "
+        "moves back between the feet at once"))
     lift_height_m: float = Field(gt=0, description="of the sole while the foot is carried")
     pelvis_height_m: float = Field(gt=0, description="above the support sole in single support")
     command_lead_s: float = Field(ge=0, description="targets sent this far ahead in single support")
@@ -86,6 +89,9 @@ class StabilitySpec(Strict):
 
 class PlanningSpec(Strict):
     candidate_orientations_deg: list[float] = Field(min_length=1)
+    side_face_min_deg: float = Field(ge=0, le=180, description=(
+        "a side face (footOrientation +-90) strikes only kicks at least this far (deg) from "
+        "the kicking foot's forward axis"))
     run_scales: list[Annotated[float, Field(gt=0, le=1)]] = Field(min_length=1)
     min_kick_duration_s: float = Field(gt=0)
     min_follow_through_m: float = Field(ge=0, description="b is not shortened below this")

@@ -188,6 +188,57 @@ def test_anchor_keeps_the_striking_point_on_its_path_when_the_sole_tilts(lean, b
     assert (reached @ np.append(offset, 1))[:3] == pytest.approx((far_out @ np.append(offset, 1))[:3], abs=1e-3)
 
 
+def test_the_anchor_does_not_add_the_legs_shortfall_to_its_next_target(lean, body):
+    """Out of reach, the ankle target moves only by what the sole's turn asks: it used to move
+    by the leg's miss as well, every iteration, and ran away from the workspace (a pose at its
+    edge was then refused or not with float noise deciding)."""
+    planner, posture, home = lean
+    offset = strike_point(body.soles["right"], 0.0, body.sole_thickness / 2)
+    far = transform(np.eye(3), home[:3, 3] + [0.25, -0.05, 0.0])
+    p = body.solve("left", posture.pelvis, far, posture.joints, planner.com_target("left"),
+                   4, 6, anchor=offset)
+    assert not p.reachable
+    target = np.eye(4)
+    target[:3] = np.asarray(p.legs.right.target).reshape(3, 4)
+    asked = np.linalg.inv(p.pelvis) @ far @ body.sole_to_ankle()
+    lever = float(np.linalg.norm(offset - [0.0, 0.0, -body.sole_height]))
+    shift = np.linalg.norm(target[:3, 3] - asked[:3, 3])
+    assert shift <= lever * p.legs.right.orientation_error_rad + 1e-3
+
+
+def test_a_cross_kick_contact_at_the_edge_of_the_workspace_is_reached(lean, spec, stand_angles):
+    """#2 toward +90 (bench kick): the contact pose is reachable to the micrometre, and was
+    refused as 7 mm out of reach while the anchor added the leg's shortfall to its target."""
+    planner, _, home = lean
+    pelvis, _ = planner.body.frames_from_joints("left", stand_angles)
+    pelvis[2, 3] = spec.phases.pelvis_height_m
+    posture = planner.body.solve("left", pelvis, home, stand_angles, planner.com_target("left"),
+                                 spec.planning.com_iterations, spec.planning.yaw_iterations)
+    robot_in_s = transform(rot_z(yaw_of(pelvis)), [pelvis[0, 3], pelvis[1, 3], 0.0])
+    ball = robot_in_s @ np.array([0.15, -0.05, 0.0, 1.0])  # #2, in the robot frame
+    ball[2] = BALL_RADIUS
+    for nudge in (0.0, 3e-5, -3e-5, 1e-4, -1e-4):  # the old answer flipped within these
+        at = ball[:3] + [nudge, nudge, 0.0]
+        plan = planner._plan_with("left", home, at, math.radians(90), table1_for(spec, 90.0),
+                                  math.radians(90), yaw_of(home))
+        assert planner._check_contact(plan, posture.pelvis, posture.joints) is None, nudge
+
+
+def test_a_side_face_strikes_only_kicks_far_enough_to_a_side(lean, spec):
+    planner, posture, home = lean
+    start_yaw = yaw_of(home)
+    faces = [math.radians(c) for c in spec.planning.candidate_orientations_deg]
+    side_min = spec.planning.side_face_min_deg
+    near = planner._allowed_faces(faces, start_yaw + math.radians(side_min - 5), start_yaw)
+    far = planner._allowed_faces(faces, start_yaw + math.radians(side_min + 5), start_yaw)
+    assert sorted(np.degrees(near).round()) == [0, 180]
+    assert sorted(np.degrees(far).round()) == sorted(spec.planning.candidate_orientations_deg)
+    plan = planner.plan("left", posture.pelvis, home, posture.joints,
+                        np.array([0.15, -0.10, BALL_RADIUS]), start_yaw + math.radians(45),
+                        table1_for(spec, 45.0))
+    assert isinstance(plan, Refusal) or plan.foot_orientation == 0.0
+
+
 def test_giving_up_on_a_far_pose_ends_the_iterations_and_changes_no_reachable_posture(
         lean, body, monkeypatch):
     planner, posture, home = lean
@@ -265,6 +316,35 @@ def test_unraise_puts_the_foot_down_before_moving_the_com(spec, body):
     assert kick._unraise_progress(1.0) == pytest.approx((1.0, 1.0))
 
 
+def test_a_foot_that_meets_the_ground_early_ends_its_way_down_with_the_com_move(spec, body):
+    """Touchdown (the kicking sole's load) before the planned end of the foot's way down:
+    the CoM starts back at once, the foot goes the rest of its way with it, both end at 1."""
+    from types import SimpleNamespace
+
+    from behaviors.kick.omni_kick import OmniKick
+
+    kick = OmniKick(spec, body, BALL_RADIUS)
+    kick.plan = SimpleNamespace(kick="right")
+    share = spec.phases.unraise_foot_share
+    light = SimpleNamespace(foot_load_n={"left": 50.0, "right": 0.5 * spec.phases.touchdown_load_n},
+                            time_s=1.0)
+    kick._watch_touchdown(light, 0.3 * share)
+    assert kick._touchdown is None  # the support foot's load does not count
+    early = 0.6 * share
+    foot_before = kick._unraise_progress(early)[0]
+    loaded = SimpleNamespace(foot_load_n={"left": 40.0, "right": spec.phases.touchdown_load_n},
+                             time_s=1.2)
+    kick._watch_touchdown(loaded, early)
+    assert kick._touchdown == (early, pytest.approx(foot_before)) and kick.log.touchdown_s == 1.2
+    assert kick._unraise_progress(early) == pytest.approx((foot_before, 0.0))
+    foot, com = kick._unraise_progress(0.5 * (early + 1.0))
+    assert foot_before < foot < 1.0 and 0.0 < com < 1.0
+    assert kick._unraise_progress(1.0) == pytest.approx((1.0, 1.0))
+    kick._watch_touchdown(SimpleNamespace(foot_load_n={"left": 0.0, "right": 99.0}, time_s=1.3),
+                          0.9 * share)
+    assert kick._touchdown[0] == early  # only the first touchdown counts
+
+
 def test_ankle_strategy_turns_the_support_ankle_against_the_torso_tilt(spec, body):
     """A torso rolled toward -y (positive roll) tipping over the support foot: the support
     ankle roll grows, which moves the body above it back toward +y; pitch likewise."""
@@ -327,10 +407,10 @@ def _plan_at(lean, spec, ball_s, direction_deg):
 def test_the_kick_phase_is_lengthened_to_the_joints_speed_limits(lean, spec):
     """Across the body at Table 1's duration the hip and ankle rolls would be asked for more
     than their 4.2 rad/s; the planner lengthens the Kick phase until they are not."""
-    planner, posture, plan = _plan_at(lean, spec, (0.15, -0.10), 45.0)
+    planner, posture, plan = _plan_at(lean, spec, (0.16, -0.07), 60.0)
     limits = spec.planning.joint_speed_fraction * planner.body.model.max_velocity
     assert np.all(planner.kick_joint_speeds(plan, posture.joints) <= 1.02 * limits)
-    asked = table1_for(spec, 45.0).duration_s
+    asked = table1_for(spec, 60.0).duration_s
     assert plan.table1.duration_s > 1.2 * asked and any("lengthened" in n for n in plan.notes)
     rushed = plan.table1.model_copy(update={"duration_s": asked})
     plan.table1, lengthened = rushed, plan.table1
@@ -435,9 +515,8 @@ def test_the_raise_keeps_its_margin_from_the_ball_where_a_route_can(lean, spec):
     for t in np.linspace(0.0, 1.0, 41):
         assert not planner._touches_ball(plan, plan.sole_on_raise_curve(float(t)), home, margin)
     # where no route keeps that margin the plan still stands, with foot_clearance_m (1 cm
-    # nearer, the foot goes over the ball; ahead of the kicking foot toward +45 it cannot)
-    for ball, direction in (((0.144, -0.052), 90.0), ((0.15, -0.10), 45.0)):
-        _plan_at(lean, spec, ball, direction)
+    # nearer, the foot goes over the ball)
+    _plan_at(lean, spec, (0.144, -0.052), 90.0)
 
 
 def test_bench_path_pools_the_kicks_samples_into_one_rms():

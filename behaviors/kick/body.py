@@ -159,9 +159,22 @@ class KickBody:
             if k < com_iterations:
                 pelvis[:2, 3] += com_error
             if anchor_target is not None:
-                reached = self.reached_sole(getattr(legs, kick), pelvis)
-                kick_ankle[:3, 3] += anchor_target - (reached @ np.append(anchor, 1.0))[:3]
+                kick_ankle[:3, 3] += self._anchor_shift(getattr(legs, kick), pelvis, kick_ankle,
+                                                        anchor, anchor_target)
         return Posture(joints, pelvis, legs, com_xy)
+
+    def _anchor_shift(self, solution, pelvis: np.ndarray, kick_ankle: np.ndarray,
+                      anchor: np.ndarray, anchor_target: np.ndarray) -> np.ndarray:
+        """How far (m, S) to move the kicking ankle's target so that the anchor, with the sole
+        turned as the IK turned it, lands on `anchor_target`. Only the sole's turn counts: the
+        reached sole is taken at the target ankle's position, so that where the leg falls short
+        of its target the shortfall is not added to the next target (it was, and near the
+        edge of the workspace the target then ran away: a pose reachable to the millimetre was
+        refused as 7 mm out of reach, or not, with float noise deciding)."""
+        reached = self.reached_sole(solution, pelvis)
+        reached_ankle = (reached @ self.sole_to_ankle())[:3, 3]
+        reached[:3, 3] += kick_ankle[:3, 3] - reached_ankle
+        return anchor_target - (reached @ np.append(anchor, 1.0))[:3]
 
     def _solve_legs(self, support: str, pelvis: np.ndarray, support_ankle: np.ndarray,
                     kick_ankle: np.ndarray) -> LegsSolution:

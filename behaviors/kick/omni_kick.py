@@ -52,6 +52,7 @@ class KickLog:
     margins: list[tuple[float, float]] = field(default_factory=list)  # (time s, margin m)
     planned_strike: list[tuple[float, np.ndarray]] = field(default_factory=list)  # (t, S frame)
     plan: KickPlan | None = None
+    touchdown_s: float | None = None  # when the foot met the ground early in UnRaise
 
 
 class OmniKick(Behavior):
@@ -66,6 +67,7 @@ class OmniKick(Behavior):
         self.log = KickLog()
         self.phase = Phase.DONE
         self.plan: KickPlan | None = None
+        self._touchdown: tuple[float, float] | None = None
 
     # --- the computational part -----------------------------------------------------------
 
@@ -86,6 +88,7 @@ class OmniKick(Behavior):
         self.phase = Phase.LEAN  # for the timing of the first plan
         self._last_pelvis = None
         self._unraise_com = None
+        self._touchdown = None  # (UnRaise fraction, foot progress) when the foot met the ground
         refusal = self._ball_refusal(world)
         if refusal is None:
             refusal = self._plan_first(world, foot)
@@ -206,6 +209,8 @@ class OmniKick(Behavior):
                 time_law(self.spec.time_law, s))))
         if self.phase in SINGLE_SUPPORT:  # lead the lagging servos along the fast motions
             s += self.spec.phases.command_lead_s / self._duration(self.phase)
+        if self.phase == Phase.UNRAISE:
+            self._watch_touchdown(world, s)
         posture = self._posture(min(s, 1.0))
         return self._stabilised(posture, world)
 
@@ -249,11 +254,27 @@ class OmniKick(Behavior):
     def _unraise_progress(self, s: float) -> tuple[float, float]:
         """(foot, CoM) progress in [0, 1] at fraction s of UnRaise. The foot goes down first,
         the CoM staying over the support foot; the CoM moves back between the feet only once
-        the foot carries weight: shifting it earlier tips the robot over the foot in the air."""
+        the foot carries weight: shifting it earlier tips the robot over the foot in the air.
+        A foot that met the ground early (:meth:`_watch_touchdown`) goes the rest of its way
+        down with the CoM's move, which then begins at once."""
         share = self.spec.phases.unraise_foot_share
+        if self._touchdown is not None:
+            at, foot_then = self._touchdown
+            com = minimum_jerk(min(1.0, max(0.0, (s - at) / (1.0 - at))))
+            return foot_then + (1.0 - foot_then) * com, com
         foot = minimum_jerk(min(1.0, s / share))
         com = minimum_jerk(max(0.0, (s - share) / (1.0 - share)))
         return foot, com
+
+    def _watch_touchdown(self, world: "WorldModel", s: float) -> None:
+        """Note when the kicking sole first carries `touchdown_load_n` (N) on its way down."""
+        share = self.spec.phases.unraise_foot_share
+        if self._touchdown is not None or s >= share or self.plan is None:
+            return
+        loads = getattr(world, "foot_load_n", None)
+        if loads is not None and loads[self.plan.kick] >= self.spec.phases.touchdown_load_n:
+            self._touchdown = (s, self._unraise_progress(s)[0])
+            self.log.touchdown_s = world.time_s
 
     def _stabilised(self, posture: Posture, world: "WorldModel") -> np.ndarray:
         """The paper's Stability module, in single support: open the support-side arm, then

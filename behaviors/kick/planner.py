@@ -174,11 +174,13 @@ class KickPlanner:
         refusal = self._refuse_early(support, ball)
         if refusal is not None:
             return refusal
+        start_yaw = float(np.arctan2(kick_sole[1, 0], kick_sole[0, 0]))
         if table1.foot_orientation_deg == "auto":
-            candidates = [math.radians(c) for c in self.spec.planning.candidate_orientations_deg]
+            candidates = self._allowed_faces(
+                [math.radians(c) for c in self.spec.planning.candidate_orientations_deg],
+                direction, start_yaw)
         else:
             candidates = [math.radians(table1.foot_orientation_deg)]
-        start_yaw = float(np.arctan2(kick_sole[1, 0], kick_sole[0, 0]))
         # Least foot turning first: the turn the shared HipYawPitch must make.
         candidates.sort(key=lambda fo: abs(wrap(direction - fo - start_yaw)))
         # The part of the face that strikes: the configured point first, then the others.
@@ -207,6 +209,16 @@ class KickPlanner:
                         reasons.append(f"footOrientation {math.degrees(fo):.0f} deg: {problem}")
         return Refusal("no foot orientation gives a feasible path, even with the curve shortened "
                        "(full length: " + "; ".join(reasons) + ")")
+
+    def _allowed_faces(self, candidates: list[float], direction: float, start_yaw: float
+                       ) -> list[float]:
+        """The foot orientations (rad) that may strike toward `direction` (rad, S) from a foot
+        standing at `start_yaw` (rad, S): a side face only for kicks at least
+        `side_face_min_deg` from the foot's forward axis."""
+        off = abs(wrap(direction - start_yaw))
+        side_min = math.radians(self.spec.planning.side_face_min_deg)
+        return [fo for fo in candidates
+                if not math.isclose(abs(wrap(fo)), math.pi / 2, abs_tol=1e-6) or off >= side_min]
 
     def _shortened(self, table1: Table1, scale: float) -> Table1:
         """Table 1 with the curve scaled by `scale` and the Kick phase's duration with it (down
