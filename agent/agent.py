@@ -94,9 +94,11 @@ def default_behaviors(config: AgentConfig, robot_model: RobotModel, world: World
     kick (the baseline), and the walk, walk-to-pose, safe fall and get-up of
     `behaviors.walk.library`."""
     locomotion = locomotion_behaviors(config, robot_model, world)
+    kick_spec = config.kick_spec()
     return {
         "stand": Stand(config.stand, robot_model.max_velocity),
-        "kick": OmniKick(config.kick_spec(), KickBody(model=robot_model),
+        "kick": OmniKick(kick_spec, KickBody(model=robot_model,
+                                             twist_weight=kick_spec.planning.ik_twist_weight),
                          world.world_spec.ball.radius),
         "keyframe_kick": KeyframeKick(config.keyframe_kick_spec()),
         **{name: locomotion[name] for name in LOCOMOTION},

@@ -20,6 +20,12 @@ table1:
   # the entries below hold it at 0 from 45 deg on (with 33 deg at +45 and +90, three kicks of
   # four were refused and the fourth went 60 deg off).
   sole_swing_deg: 0.0
+  # Ours, a calibration: the ball goes this much (deg) farther toward the support foot than the
+  # striking face points (the plan's face normal is within 0.1 deg of the direction asked; the
+  # rest happens in the contact). Fitted on `bench kick --seed 1` (tree of this entry, without
+  # the offsets: the mean over the cells of each direction, both feet mirrored: +0.7 at 0 deg,
+  # +1.0 at 45, -0.4 at 90); `bench kick` with its default seed 0 is the held-out measurement.
+  aim_offset_deg: 0.7
 
 # Table 1 for other directions (the paper tuned its parameters by hand for each test). The
 # direction is measured from the kicking foot's forward axis toward the support foot (+90: the
@@ -29,8 +35,8 @@ table1:
 # body has a short curve, because the NAO's leg reaches only about 6 cm outward of its stance,
 # and strikes with the front part of the inner side, which keeps the ankle nearer the hip.
 table1_by_direction:
-  - {inward_deg: 45, strike_shift_m: 0.0, sole_swing_deg: 0.0}
-  - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.14, strike_shift_m: 0.035, sole_swing_deg: 0.0}
+  - {inward_deg: 45, strike_shift_m: 0.0, sole_swing_deg: 0.0, aim_offset_deg: 1.0}
+  - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.14, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: -0.4}
 
 curve: cubic            # linear | quadratic | cubic (quadratic uses hP0, hP1 and hP3)
 time_law: smoothstep    # how the curve parameter runs in time during the Kick phase
@@ -79,6 +85,14 @@ stability:
 
 planning:
   candidate_orientations_deg: [0, 90, -90, 180]   # front, left side, right side, heel
+  # Where the joint limits keep the kicking sole from its planned orientation, the IK trades a
+  # twist about the sole's normal against a tilt of the normal, weighing the twist this many
+  # times more: the twist turns the striking face, and the ball with it; the tilt does not
+  # (within max_sole_tilt_deg). With the geodesic angle (1) the soles at contact were twisted
+  # 3.4 to 5 deg toes-out kicking from #1 toward +90 and 3 to 4 deg toward +45, and those cells
+  # went 2.9 and 3.9 deg off on average (bench kick, seed 0); with 10, within 0.1 deg (the
+  # tilt 5.8 -> 8.9 deg).
+  ik_twist_weight: 10.0
   # A side face strikes only kicks at least this far from the foot's forward axis: at 45 deg
   # the inner side (the foot turned 45 deg outward) kicked 0.3 to 0.9 m and 0.2 to 80 deg off
   # (bench kick, seed 0: #2 and #3 toward +45, 13 kicks; the front face after a walk: 1.1 to

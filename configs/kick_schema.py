@@ -33,6 +33,11 @@ class Table1(Strict):
                     "horizontal axis square to the kick (deg), flat at contact, the striking "
                     "face's top leading before it: the ankle then turns less than the hip and "
                     "knee, and the foot can be faster within the joints' speed limits")
+    aim_offset_deg: float = Field(
+        default=0.0, ge=-15.0, le=15.0,
+        description="not in the paper: a calibration; the kick is aimed this much (deg) less "
+                    "far toward the support foot than asked, because the ball goes that much "
+                    "farther than the face points (measured, `bench kick`)")
 
 
 class Table1Override(Strict):
@@ -50,6 +55,7 @@ class Table1Override(Strict):
     duration_s: float | None = Field(default=None, gt=0)
     strike_shift_m: float | None = None
     sole_swing_deg: float | None = Field(default=None, ge=0.0, le=60.0)
+    aim_offset_deg: float | None = Field(default=None, ge=-15.0, le=15.0)
 
 
 class Phases(Strict):
@@ -89,6 +95,9 @@ class StabilitySpec(Strict):
 
 class PlanningSpec(Strict):
     candidate_orientations_deg: list[float] = Field(min_length=1)
+    ik_twist_weight: float = Field(gt=0, description=(
+        "how much the leg IK weighs a twist of the kicking sole about its normal against a "
+        "tilt of the normal, where the limits allow neither to be exact"))
     side_face_min_deg: float = Field(ge=0, le=180, description=(
         "a side face (footOrientation +-90) strikes only kicks at least this far (deg) from "
         "the kicking foot's forward axis"))

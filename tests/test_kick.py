@@ -24,8 +24,8 @@ def spec() -> KickSpec:
 
 
 @pytest.fixture(scope="module")
-def body() -> KickBody:
-    return KickBody()
+def body(spec) -> KickBody:
+    return KickBody(twist_weight=spec.planning.ik_twist_weight)
 
 
 @pytest.fixture(scope="module")
@@ -188,11 +188,14 @@ def test_anchor_keeps_the_striking_point_on_its_path_when_the_sole_tilts(lean, b
     assert (reached @ np.append(offset, 1))[:3] == pytest.approx((far_out @ np.append(offset, 1))[:3], abs=1e-3)
 
 
-def test_the_anchor_does_not_add_the_legs_shortfall_to_its_next_target(lean, body):
+def test_the_anchor_does_not_add_the_legs_shortfall_to_its_next_target(lean):
     """Out of reach, the ankle target moves only by what the sole's turn asks: it used to move
     by the leg's miss as well, every iteration, and ran away from the workspace (a pose at its
-    edge was then refused or not with float noise deciding)."""
+    edge was then refused or not with float noise deciding). Checked with the geodesic IK
+    (twist weight 1): one that weighs the twist turns the sole differently from one iteration
+    to the next far out of reach, and the bound below (one turn's worth) is not its."""
     planner, posture, home = lean
+    body = KickBody()
     offset = strike_point(body.soles["right"], 0.0, body.sole_thickness / 2)
     far = transform(np.eye(3), home[:3, 3] + [0.25, -0.05, 0.0])
     p = body.solve("left", posture.pelvis, far, posture.joints, planner.com_target("left"),
@@ -208,8 +211,10 @@ def test_the_anchor_does_not_add_the_legs_shortfall_to_its_next_target(lean, bod
 
 def test_a_cross_kick_contact_at_the_edge_of_the_workspace_is_reached(lean, spec, stand_angles):
     """#2 toward +90 (bench kick): the contact pose is reachable to the micrometre, and was
-    refused as 7 mm out of reach while the anchor added the leg's shortfall to its target."""
-    planner, _, home = lean
+    refused as 7 mm out of reach while the anchor added the leg's shortfall to its target
+    (with the geodesic IK, twist weight 1; weighing the twist, it needs a 22.5 deg tilt)."""
+    _, _, home = lean
+    planner = KickPlanner(spec, KickBody(), BALL_RADIUS)
     pelvis, _ = planner.body.frames_from_joints("left", stand_angles)
     pelvis[2, 3] = spec.phases.pelvis_height_m
     posture = planner.body.solve("left", pelvis, home, stand_angles, planner.com_target("left"),
@@ -432,6 +437,42 @@ def test_kick_postures_do_not_flip_between_neighbouring_curve_points(lean, spec)
             for t in np.linspace(0.0, 1.0, 81)]
     steps = np.degrees(np.abs(np.diff(np.array(path), axis=0))).max(axis=1)
     assert np.count_nonzero(steps > 5.0) <= 2, np.round(steps, 1)
+
+
+@pytest.mark.parametrize("support, sign", [("left", 1.0), ("right", -1.0)])
+def test_the_aim_offset_aims_the_kick_less_far_toward_the_support_foot(spec, body, support, sign):
+    from behaviors.kick.omni_kick import OmniKick
+
+    kick = OmniKick(spec, body, BALL_RADIUS)
+    kick.support, kick.robot_in_s = support, transform(rot_z(0.1), [0.0, 0.05, 0.0])
+    kick.direction_robot = sign * math.radians(45.0)
+    kick.table1 = spec.table1.model_copy(update={"aim_offset_deg": 2.0})
+    assert kick._direction_in_s() == pytest.approx(sign * math.radians(43.0) + 0.1)
+    kick.table1 = spec.table1.model_copy(update={"aim_offset_deg": 0.0})
+    assert kick._direction_in_s() == pytest.approx(sign * math.radians(45.0) + 0.1)
+
+
+@pytest.mark.parametrize("phase_name", ["RAISE", "RETURN"])
+def test_raise_and_return_postures_do_not_depend_on_the_last_cycles_pelvis(lean, spec, body,
+                                                                          phase_name):
+    """Solved from the last cycle's pelvis, the held pose at the curve start flipped between
+    two solutions every cycle (HipYawPitch by 17 deg); each posture now depends on its phase
+    fraction only."""
+    from behaviors.kick.omni_kick import OmniKick
+
+    planner, posture, plan = _plan_at(lean, spec, (0.15, -0.06), 0.0)
+    kick = OmniKick(spec, body, BALL_RADIUS)
+    kick.plan, kick.lean, kick.support, kick.home = plan, posture, "left", lean[2]
+    kick.start_joints, kick.com_target = posture.joints, planner.com_target("left")
+    kick.phase = getattr(Phase, phase_name)
+    answers = []
+    for turn in (0.0, math.radians(10.0)):
+        last = posture.pelvis.copy()
+        last[:3, :3] = last[:3, :3] @ rot_z(turn)
+        last[:2, 3] += [0.01 * math.cos(turn), 0.01]
+        kick._last_pelvis = last
+        answers.append(kick._posture(0.9).joints)
+    assert np.allclose(answers[0], answers[1])
 
 
 @pytest.mark.parametrize("ball_s, direction_deg", [((0.15, -0.10), 45.0), ((0.20, -0.05), 45.0),

@@ -104,7 +104,7 @@ def test_unknown_walk_settings_are_a_config_error(tmp_path):
 def test_the_planner_kicks_from_each_ball_spot(spec, stand_angles, inward_deg):
     """Each spot, and the interpolation between them, is inside the single-support workspace
     of the right foot from the standing posture, as the kick sees it."""
-    body = KickBody()
+    body = KickBody(twist_weight=spec.planning.ik_twist_weight)
     planner = KickPlanner(spec, body, BALL_RADIUS)
     support = "left"
     pelvis, home = body.frames_from_joints(support, stand_angles)

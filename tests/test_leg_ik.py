@@ -487,3 +487,21 @@ def test_bench_ik_small_run():
     assert s["max_position_error_m"] < 1e-6 and s["max_orientation_error_rad"] < 1e-6
     assert s["unreachable_count"] == 0
     assert s["speedup"] > 1.0 and s["numerical_converged_fraction"] > 0.5
+
+
+def test_position_first_can_weigh_the_soles_twist_above_its_tilt():
+    """A flat sole 12.5 cm outward of the pelvis centre (the kick from #1 toward +90 at
+    contact): the orientation cannot be met, the position can. With the geodesic angle the
+    sole is twisted about 3.5 deg; weighing the twist 10 times the tilt keeps the twist
+    within 0.2 deg and takes more tilt instead."""
+    c, s = math.cos(math.radians(1.28)), math.sin(math.radians(1.28))
+    target = (c, -s, 0.0, 0.1027, s, c, 0.0, -0.1256, 0.0, 0.0, 1.0, -0.1297)
+    plain = LegIK().solve(RIGHT, target, mode="position-first")
+    weighted = LegIK(twist_weight=10.0).solve(RIGHT, target, mode="position-first")
+    for solution in (plain, weighted):
+        assert solution.position_error_m < 1e-6
+    assert abs(math.degrees(plain.yaw_error_rad)) > 2.0
+    assert abs(math.degrees(weighted.yaw_error_rad)) < 0.2
+    assert weighted.tilt_error_rad > plain.tilt_error_rad
+    with pytest.raises(ValueError, match="twist_weight"):
+        LegIK(twist_weight=0.0)

@@ -84,8 +84,12 @@ class Posture:
 class KickBody:
     """The robot seen from its support foot: sole geometry, leg IK, mass model."""
 
-    def __init__(self, ik: LegIK | None = None, model: RobotModel | None = None) -> None:
-        self.ik = ik or LegIK()
+    def __init__(self, ik: LegIK | None = None, model: RobotModel | None = None,
+                 twist_weight: float = 1.0) -> None:
+        """`twist_weight` (when no `ik` is given): how much the IK weighs a twist of the
+        kicking sole about its normal against a tilt (configs/kick.yaml
+        `planning.ik_twist_weight`: the twist turns the striking face, the tilt does not)."""
+        self.ik = ik or LegIK(twist_weight=twist_weight)
         self.model = model or RobotModel()
         figures, body = load_figures(), load_body()
         self.sole_height = -figures.frames["l_sole"].xyz[2]  # ankle above its sole (m)

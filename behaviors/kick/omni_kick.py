@@ -151,7 +151,11 @@ class OmniKick(Behavior):
         return transform(rot_z(yaw_of(pelvis)), [pelvis[0, 3], pelvis[1, 3], 0.0])
 
     def _direction_in_s(self) -> float:
-        return self.direction_robot + yaw_of(self.robot_in_s)
+        """The direction the kick is aimed at (rad, S): the one asked, less Table 1's
+        `aim_offset_deg` toward the support foot."""
+        toward_support = 1.0 if self.support == "left" else -1.0
+        aim = self.direction_robot - toward_support * math.radians(self.table1.aim_offset_deg)
+        return aim + yaw_of(self.robot_in_s)
 
     def _ball_in_s(self, world: "WorldModel", ahead_s: float) -> np.ndarray:
         """The ball where it will be in `ahead_s` seconds (where it is, when it is not rolling):
@@ -231,12 +235,18 @@ class OmniKick(Behavior):
             # striking point (the toes 12 mm low for the forward kick)
             sole = plan.sole_on_raise_curve(time_law("smoothstep", carried))
             anchor = plan.strike_offset
+            # Solved from a start that depends on s only: from the last cycle's pelvis, the
+            # held pose at the curve start flipped HipYawPitch by 17 to 108 deg every cycle
+            # (two solutions, each one's pelvis leading to the other; bench kick, #1 at +45).
+            previous = blend_poses(self.lean.pelvis, plan.kick_warm_start(0.0), carried)
         elif self.phase == Phase.KICK:
             t = time_law(self.spec.time_law, s)
             previous = plan.kick_warm_start(t)
             sole, anchor = plan.sole_on_kick_curve(t), plan.strike_offset
         elif self.phase == Phase.RETURN:
-            sole, anchor = plan.sole_on_return_curve(time_law("smoothstep", s)), None
+            u = time_law("smoothstep", s)
+            sole, anchor = plan.sole_on_return_curve(u), None
+            previous = blend_poses(plan.kick_warm_start(1.0), self.lean.pelvis, u)  # as in Raise
         else:  # UnRaise: foot down, then the CoM back between the feet
             foot_down, com_back = self._unraise_progress(s)
             above = plan.sole_on_return_curve(1.0)

@@ -34,8 +34,9 @@ NaN, never an exception for a finite target; the angles are always within the li
 residuals are those of the returned angles (FK):
 
 * ``mode="position-first"``: position first, orientation second. When the position is
-  reachable it is reached exactly, and the orientation error (geodesic angle) is minimised over
-  the one-parameter family of exact-position solutions: HipYawPitch searched (grid, then golden
+  reachable it is reached exactly, and the orientation error (the geodesic angle; with a
+  ``twist_weight`` other than 1, the twist about the sole normal weighed that many times against
+  the tilt of the normal) is minimised over the one-parameter family of exact-position solutions: HipYawPitch searched (grid, then golden
   section), hip roll/pitch and knee recomputed from it, ankle pitch/roll the best orientation
   match within their limits. When it is not, the nearest position (bounded least squares from
   grid seeds), then the same orientation search among the hip angles reaching that point.
@@ -518,8 +519,13 @@ def _solution(g: LegGeometry, t: Sequence[float], q: Sequence[float]) -> LegSolu
 class LegIK:
     """Analytic IK and FK of both NAO legs. Thread-safe (no mutable state)."""
 
-    def __init__(self, figures_path: Path = FIGURES_PATH) -> None:
+    def __init__(self, figures_path: Path = FIGURES_PATH, twist_weight: float = 1.0) -> None:
+        """`twist_weight`: in position-first mode, how much a twist of the sole about its
+        normal counts against a tilt of the normal (1: about the geodesic angle)."""
+        if not (isfinite(twist_weight) and twist_weight > 0.0):
+            raise ValueError(f"twist_weight must be a positive number, got {twist_weight!r}")
         self.geometry = {leg: load_leg_geometry(leg, figures_path) for leg in LEGS}
+        self.twist_weight = float(twist_weight)
 
     def forward(self, leg: str, angles: Sequence[float]) -> tuple[float, ...]:
         """Ankle pose12 (pelvis frame, m) of one leg for its six angles (rad, LEG_JOINTS order)."""
@@ -539,7 +545,7 @@ class LegIK:
             solution = _solution(g, t, q)
             if solution.reachable:
                 return solution
-        return _nearest_pose(g, t) if mode == "full" else _position_first(g, t)
+        return _nearest_pose(g, t) if mode == "full" else _position_first(g, t, self.twist_weight)
 
     def solve_fixed_hip_yaw_pitch(self, leg: str, target: Sequence[float],
                                   hip_yaw_pitch: float) -> LegSolution:
@@ -987,17 +993,31 @@ def _exact_position_angles(g: LegGeometry, t, yaw: float, knee_sign: float):
     return q
 
 
-def _orientation_error_for_yaw(g: LegGeometry, t, yaw: float, extra_starts: bool = True):
+def _weighted_orientation_error(t, r, twist_weight: float) -> float:
+    """The orientation error (rad) of pose12 r against t: the geodesic angle, or with a
+    `twist_weight` other than 1, hypot(twist_weight * twist about the sole normal, tilt of the
+    normal)."""
+    if twist_weight == 1.0:
+        return _rotation_angle(t, r)
+    e = _relative_rotation(t, r)
+    twist = atan2(e[3] - e[1], e[0] + e[4])
+    tilt = atan2(hypot(e[2], e[5]), e[8])
+    return hypot(twist_weight * twist, tilt)
+
+
+def _orientation_error_for_yaw(g: LegGeometry, t, yaw: float, extra_starts: bool = True,
+                               twist_weight: float = 1.0):
     """(orientation error rad, angles) of the best exact-position solution with this
     HipYawPitch, or (inf, None) when the position cannot be reached exactly with it
-    (`extra_starts`: see :func:`_best_ankle_angles`)."""
+    (`extra_starts`: see :func:`_best_ankle_angles`; the error as
+    :func:`_weighted_orientation_error` weighs it)."""
     best = (math.inf, None)
     for knee_sign in (1.0, -1.0) if g.lower[3] < 0.0 else (1.0,):
         q = _exact_position_angles(g, t, yaw, knee_sign)
         if q is None:
             continue
         q = _with_best_ankle(g, t, q, normal_only=False, extra_starts=extra_starts)
-        error = _rotation_angle(t, _forward(g, q))
+        error = _weighted_orientation_error(t, _forward(g, q), twist_weight)
         if error < best[0]:
             best = (error, q)
     return best
@@ -1021,7 +1041,7 @@ def _golden_section(f, lo: float, hi: float, iterations: int = GOLDEN_SECTION_IT
     return (x1, f1) if f1 <= f2 else (x2, f2)
 
 
-def _position_first(g: LegGeometry, t: Sequence[float]) -> LegSolution:
+def _position_first(g: LegGeometry, t: Sequence[float], twist_weight: float = 1.0) -> LegSolution:
     """Position-first mode: the exact position when it is reachable, HipYawPitch searched for
     the best orientation; else the nearest position, and among the hip angles that reach it the
     one with the best orientation; the ankle joints always give the best orientation they can."""
@@ -1030,7 +1050,7 @@ def _position_first(g: LegGeometry, t: Sequence[float]) -> LegSolution:
     analytic_yaw = _analytic(g, work, 1.0)[0]
     if g.lower[0] <= analytic_yaw <= g.upper[0]:
         yaws.append(analytic_yaw)
-    _, q = _best_exact_position_yaw(g, work, yaws, yaws[1] - yaws[0])
+    _, q = _best_exact_position_yaw(g, work, yaws, yaws[1] - yaws[0], twist_weight)
     if q is None:
         start = _clipped(g, _analytic(g, work, 1.0))
         nearest = _clipped(g, _nearest_position_angles(g, work, start))
@@ -1038,19 +1058,21 @@ def _position_first(g: LegGeometry, t: Sequence[float]) -> LegSolution:
         at_nearest = (work[:3] + (reached[3],) + work[4:7] + (reached[7],) + work[8:11]
                       + (reached[11],))
         local = np.clip(nearest[0] + np.linspace(-0.2, 0.2, 41), g.lower[0], g.upper[0])
-        _, q = _best_exact_position_yaw(g, at_nearest, [nearest[0]] + local.tolist(), 0.01)
+        _, q = _best_exact_position_yaw(g, at_nearest, [nearest[0]] + local.tolist(), 0.01,
+                                        twist_weight)
         if q is None:
             q = _with_best_ankle(g, work, nearest, normal_only=False)
     return _solution(g, t, q)
 
 
-def _best_exact_position_yaw(g: LegGeometry, t, yaws: Sequence[float], spacing: float):
+def _best_exact_position_yaw(g: LegGeometry, t, yaws: Sequence[float], spacing: float,
+                             twist_weight: float = 1.0):
     """(orientation error, angles) of the best exact-position solution over the HipYawPitch
     values `yaws`, refined by golden section within `spacing` of the best; (inf, None) if none
     of them reaches t's position within limits."""
     best_yaw, best = None, (math.inf, None)
     for yaw in yaws:
-        candidate = _orientation_error_for_yaw(g, t, yaw)
+        candidate = _orientation_error_for_yaw(g, t, yaw, twist_weight=twist_weight)
         if candidate[0] < best[0]:
             best_yaw, best = yaw, candidate
     if best_yaw is None:
@@ -1058,8 +1080,10 @@ def _best_exact_position_yaw(g: LegGeometry, t, yaws: Sequence[float], spacing: 
     lo, hi = max(g.lower[0], best_yaw - spacing), min(g.upper[0], best_yaw + spacing)
     # Within the bracket the ankle ascent from its first start is enough to compare yaws (two
     # thirds of the cost); the yaw found is then solved with all three starts.
-    yaw, _ = _golden_section(lambda y: _orientation_error_for_yaw(g, t, y, False)[0], lo, hi)
-    return min(_orientation_error_for_yaw(g, t, yaw), best, key=lambda c: c[0])
+    yaw, _ = _golden_section(
+        lambda y: _orientation_error_for_yaw(g, t, y, False, twist_weight)[0], lo, hi)
+    return min(_orientation_error_for_yaw(g, t, yaw, twist_weight=twist_weight), best,
+               key=lambda c: c[0])
 
 
 def _nearest_with_fixed_yaw(g: LegGeometry, t: Sequence[float], yaw: float) -> LegSolution:
