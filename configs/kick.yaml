@@ -35,6 +35,8 @@ table1:
 # body has a short curve, because the NAO's leg reaches only about 6 cm outward of its stance,
 # and strikes with the front part of the inner side, which keeps the ankle nearer the hip.
 table1_by_direction:
+  # outward kicks (the outer side, or the front turned outward) are not calibrated: aim_offset 0
+  - {inward_deg: -45, aim_offset_deg: 0.0}
   - {inward_deg: 45, strike_shift_m: 0.0, sole_swing_deg: 0.0, aim_offset_deg: 1.0}
   - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.14, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: -0.4}
 
@@ -93,10 +95,11 @@ planning:
   # went 2.9 and 3.9 deg off on average (bench kick, seed 0); with 10, within 0.1 deg (the
   # tilt 5.8 -> 8.9 deg).
   ik_twist_weight: 10.0
-  # A side face strikes only kicks at least this far from the foot's forward axis: at 45 deg
-  # the inner side (the foot turned 45 deg outward) kicked 0.3 to 0.9 m and 0.2 to 80 deg off
-  # (bench kick, seed 0: #2 and #3 toward +45, 13 kicks; the front face after a walk: 1.1 to
-  # 1.8 m, within 3.9 deg). The ball spots switch faces between 52.5 and 55 deg (reposition).
+  # The inner side (toward the support foot) strikes only kicks at least this far from the
+  # foot's forward axis: at 45 deg it (the foot turned 45 deg outward) kicked 0.3 to 0.9 m and
+  # 0.2 to 80 deg off (bench kick, seed 0: #2 and #3 toward +45, 13 kicks; the front face
+  # after a walk: 1.1 to 1.8 m, within 3.9 deg). The ball spots switch faces between 52.5 and
+  # 55 deg likewise (reposition). The outer side is not restricted (not measured).
   side_face_min_deg: 50.0
   # Where the curve does not fit the leg's workspace, it is shortened: a and b (and the Kick
   # phase's duration, so that the foot keeps its speed) are scaled by these factors in turn.
@@ -170,7 +173,8 @@ power:
   # --budget 384 --seed 0`; `bench kick` #2 forward, 10 trials: 2.84 m, mean rest point
   # -0.5 deg off, no fall). It swings the sole by 36 deg and strikes lower; that change to
   # Table 1 fades out toward 45 deg.
-  - {distance_m: 2.8, duration_s: 0.144, a: 0.064, b: 0.06, hP0: 0.036, hP1: 0.025, hP2: 0.037, hP3: 0.07, strike_shift_m: -0.002, sole_swing_deg: 36.0}
+  # Its aim is not calibrated (aim_offset_deg 0: the offsets of Table 1 were fitted on the flat-sole kick).
+  - {distance_m: 2.8, duration_s: 0.144, a: 0.064, b: 0.06, hP0: 0.036, hP1: 0.025, hP2: 0.037, hP3: 0.07, strike_shift_m: -0.002, sole_swing_deg: 36.0, aim_offset_deg: 0.0}
 
 # Not in the paper: a kick refused from here for where the ball lies (outside the single-support
 # workspace for the direction asked: `behaviors/kick/reposition.py`) is done after a short walk

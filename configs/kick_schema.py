@@ -99,8 +99,8 @@ class PlanningSpec(Strict):
         "how much the leg IK weighs a twist of the kicking sole about its normal against a "
         "tilt of the normal, where the limits allow neither to be exact"))
     side_face_min_deg: float = Field(ge=0, le=180, description=(
-        "a side face (footOrientation +-90) strikes only kicks at least this far (deg) from "
-        "the kicking foot's forward axis"))
+        "the inner side (the face toward the support foot) strikes only kicks at least this far "
+        "(deg) from the kicking foot's forward axis"))
     run_scales: list[Annotated[float, Field(gt=0, le=1)]] = Field(min_length=1)
     min_kick_duration_s: float = Field(gt=0)
     min_follow_through_m: float = Field(ge=0, description="b is not shortened below this")
@@ -155,6 +155,7 @@ class PowerPoint(Strict):
     hP3: float | None = Field(default=None, ge=0)
     strike_shift_m: float | None = None
     sole_swing_deg: float | None = Field(default=None, ge=0.0, le=60.0)
+    aim_offset_deg: float | None = Field(default=None, ge=-15.0, le=15.0)
 
 
 class BallSpot(Strict):

@@ -212,7 +212,7 @@ def test_the_anchor_does_not_add_the_legs_shortfall_to_its_next_target(lean):
 def test_a_cross_kick_contact_at_the_edge_of_the_workspace_is_reached(lean, spec, stand_angles):
     """#2 toward +90 (bench kick): the contact pose is reachable to the micrometre, and was
     refused as 7 mm out of reach while the anchor added the leg's shortfall to its target
-    (with the geodesic IK, twist weight 1; weighing the twist, it needs a 22.5 deg tilt)."""
+    (checked with the geodesic IK, twist weight 1, on which it was found)."""
     _, _, home = lean
     planner = KickPlanner(spec, KickBody(), BALL_RADIUS)
     pelvis, _ = planner.body.frames_from_joints("left", stand_angles)
@@ -229,19 +229,29 @@ def test_a_cross_kick_contact_at_the_edge_of_the_workspace_is_reached(lean, spec
         assert planner._check_contact(plan, posture.pelvis, posture.joints) is None, nudge
 
 
-def test_a_side_face_strikes_only_kicks_far_enough_to_a_side(lean, spec):
+def test_the_inner_side_strikes_only_kicks_far_enough_to_a_side(lean, spec):
     planner, posture, home = lean
     start_yaw = yaw_of(home)
     faces = [math.radians(c) for c in spec.planning.candidate_orientations_deg]
     side_min = spec.planning.side_face_min_deg
-    near = planner._allowed_faces(faces, start_yaw + math.radians(side_min - 5), start_yaw)
-    far = planner._allowed_faces(faces, start_yaw + math.radians(side_min + 5), start_yaw)
-    assert sorted(np.degrees(near).round()) == [0, 180]
-    assert sorted(np.degrees(far).round()) == sorted(spec.planning.candidate_orientations_deg)
-    plan = planner.plan("left", posture.pelvis, home, posture.joints,
-                        np.array([0.15, -0.10, BALL_RADIUS]), start_yaw + math.radians(45),
-                        table1_for(spec, 45.0))
-    assert isinstance(plan, Refusal) or plan.foot_orientation == 0.0
+    near, far = (start_yaw + math.radians(side_min + k) for k in (-5, 5))
+    # the inner side is the right foot's left side (+90) and the left foot's right side (-90)
+    assert sorted(np.degrees(planner._allowed_faces(faces, near, start_yaw, "left")).round()) \
+        == [-90, 0, 180]
+    assert sorted(np.degrees(planner._allowed_faces(faces, -near, -start_yaw, "right")).round()) \
+        == [0, 90, 180]
+    assert len(planner._allowed_faces(faces, far, start_yaw, "left")) == len(faces)
+
+    def kick_45(ball_xy):
+        return planner.plan("left", posture.pelvis, home, posture.joints,
+                            np.array([*ball_xy, BALL_RADIUS]), start_yaw + math.radians(45),
+                            table1_for(spec, 45.0))
+
+    # #2 (ahead of the kicking foot): only the inner side could reach it; it is refused, saying so
+    refused = kick_45((0.151, -0.10))
+    assert isinstance(refused, Refusal) and "inner side" in refused.reason
+    front = kick_45((0.19, -0.035))  # the ball spot for 45 deg: the front face
+    assert not isinstance(front, Refusal) and front.foot_orientation == 0.0
 
 
 def test_giving_up_on_a_far_pose_ends_the_iterations_and_changes_no_reachable_posture(
@@ -475,8 +485,8 @@ def test_raise_and_return_postures_do_not_depend_on_the_last_cycles_pelvis(lean,
     assert np.allclose(answers[0], answers[1])
 
 
-@pytest.mark.parametrize("ball_s, direction_deg", [((0.15, -0.10), 45.0), ((0.20, -0.05), 45.0),
-                                                  ((0.10, -0.10), 90.0)])
+@pytest.mark.parametrize("ball_s, direction_deg", [((0.16, -0.07), 60.0), ((0.20, -0.05), 45.0),
+                                                  ((0.15, -0.06), 90.0), ((0.10, -0.10), 90.0)])
 def test_the_contact_precheck_drops_only_candidates_the_full_check_drops(lean, spec, monkeypatch,
                                                                           ball_s, direction_deg):
     """The planner drops a face and striking point whose contact pose fails before checking
@@ -573,3 +583,29 @@ def test_bench_path_pools_the_kicks_samples_into_one_rms():
     assert errors["rms"] == pytest.approx(math.sqrt((1.0 + 9.0) / 2), abs=0.01)
     assert errors["max"] == pytest.approx(3.0)
     assert tracking_errors_mm(kicks[2:]) == {}
+
+
+def test_an_aborted_kick_does_not_count_its_grounded_foot_as_a_touchdown(spec, body):
+    from types import SimpleNamespace
+
+    from behaviors.kick.omni_kick import OmniKick
+
+    kick = OmniKick(spec, body, BALL_RADIUS)
+    kick.plan = SimpleNamespace(kick="right")
+    kick.log.aborted = "the ball moved out of reach"
+    world = SimpleNamespace(foot_load_n={"left": 30.0, "right": 25.0}, time_s=2.0)
+    kick._watch_touchdown(world, 0.0)
+    assert kick._touchdown is None and kick.log.touchdown_s is None
+
+
+def test_the_aim_offset_is_interpolated_by_direction_and_set_by_the_far_kick(spec):
+    """Fitted on the flat-sole kick: the far kick's power entry sets its own (0), outward
+    kicks have none, and between the entries it is interpolated."""
+    at = {e.inward_deg: e.aim_offset_deg for e in spec.table1_by_direction}
+    assert table1_for_direction(spec, 0.0).aim_offset_deg == spec.table1.aim_offset_deg
+    assert table1_for_direction(spec, 45.0).aim_offset_deg == pytest.approx(at[45])
+    assert table1_for_direction(spec, 67.5).aim_offset_deg == pytest.approx(0.5 * (at[45] + at[90]))
+    assert table1_for_direction(spec, -60.0).aim_offset_deg == pytest.approx(at[-45])
+    assert table1_for(spec, 0.0, 1.0).aim_offset_deg == pytest.approx(spec.table1.aim_offset_deg)
+    far = spec.power[-1]
+    assert table1_for(spec, 0.0, far.distance_m).aim_offset_deg == pytest.approx(far.aim_offset_deg)

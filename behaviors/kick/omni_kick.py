@@ -279,8 +279,8 @@ class OmniKick(Behavior):
     def _watch_touchdown(self, world: "WorldModel", s: float) -> None:
         """Note when the kicking sole first carries `touchdown_load_n` (N) on its way down."""
         share = self.spec.phases.unraise_foot_share
-        if self._touchdown is not None or s >= share or self.plan is None:
-            return
+        if self._touchdown is not None or s >= share or self.plan is None or self.log.aborted:
+            return  # an aborted kick's foot never left the ground
         loads = getattr(world, "foot_load_n", None)
         if loads is not None and loads[self.plan.kick] >= self.spec.phases.touchdown_load_n:
             self._touchdown = (s, self._unraise_progress(s)[0])

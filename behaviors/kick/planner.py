@@ -178,7 +178,7 @@ class KickPlanner:
         if table1.foot_orientation_deg == "auto":
             candidates = self._allowed_faces(
                 [math.radians(c) for c in self.spec.planning.candidate_orientations_deg],
-                direction, start_yaw)
+                direction, start_yaw, support)
         else:
             candidates = [math.radians(table1.foot_orientation_deg)]
         # Least foot turning first: the turn the shared HipYawPitch must make.
@@ -207,18 +207,24 @@ class KickPlanner:
                         return plan
                     if scale == self.spec.planning.run_scales[0] and shift == shifts[0]:
                         reasons.append(f"footOrientation {math.degrees(fo):.0f} deg: {problem}")
+        if table1.foot_orientation_deg == "auto" and len(candidates) < len(
+                self.spec.planning.candidate_orientations_deg):
+            reasons.append(f"the inner side strikes only kicks "
+                           f"{self.spec.planning.side_face_min_deg:g} deg or more from the "
+                           f"foot's axis")
         return Refusal("no foot orientation gives a feasible path, even with the curve shortened "
                        "(full length: " + "; ".join(reasons) + ")")
 
-    def _allowed_faces(self, candidates: list[float], direction: float, start_yaw: float
-                       ) -> list[float]:
-        """The foot orientations (rad) that may strike toward `direction` (rad, S) from a foot
-        standing at `start_yaw` (rad, S): a side face only for kicks at least
-        `side_face_min_deg` from the foot's forward axis."""
-        off = abs(wrap(direction - start_yaw))
-        side_min = math.radians(self.spec.planning.side_face_min_deg)
-        return [fo for fo in candidates
-                if not math.isclose(abs(wrap(fo)), math.pi / 2, abs_tol=1e-6) or off >= side_min]
+    def _allowed_faces(self, candidates: list[float], direction: float, start_yaw: float,
+                       support: str) -> list[float]:
+        """The foot orientations (rad) that may strike toward `direction` (rad, S) from a
+        kicking foot standing at `start_yaw` (rad, S) beside the `support` foot: the inner side
+        (the face toward the support foot) only for kicks at least `side_face_min_deg` from the
+        foot's forward axis."""
+        inner = math.pi / 2 if support == "left" else -math.pi / 2
+        if abs(wrap(direction - start_yaw)) >= math.radians(self.spec.planning.side_face_min_deg):
+            return list(candidates)
+        return [fo for fo in candidates if not math.isclose(wrap(fo), inner, abs_tol=1e-6)]
 
     def _shortened(self, table1: Table1, scale: float) -> Table1:
         """Table 1 with the curve scaled by `scale` and the Kick phase's duration with it (down

@@ -22,7 +22,8 @@ from configs.kick_schema import KickSpec, PowerPoint, Table1
 NUMERIC = ("a", "b", "hP0", "hP1", "hP2", "hP3", "duration_s", "strike_shift_m", "sole_swing_deg",
            "aim_offset_deg")
 POWER_KEYS = ("duration_s", "a", "b")  # scaled by the forward kick's ratios
-POWER_SET_KEYS = ("hP0", "hP1", "hP2", "hP3", "strike_shift_m", "sole_swing_deg")  # changed
+POWER_SET_KEYS = ("hP0", "hP1", "hP2", "hP3", "strike_shift_m", "sole_swing_deg",
+                  "aim_offset_deg")  # changed
 
 
 def table1_for_distance(table1: Table1, power: list[PowerPoint], distance_m: float) -> Table1:
