@@ -227,7 +227,6 @@ class OmniKick(Behavior):
             target = self.com_start + u * (self.com_target - self.com_start)
             return self.body.solve(self.support, pelvis, self.home, self.start_joints, target,
                                    p.com_iterations, p.yaw_iterations)
-        previous = self._last_pelvis if self._last_pelvis is not None else self.lean.pelvis
         if self.phase == Phase.RAISE:  # along the carry, then held at the curve start
             carried = min(1.0, s * self._duration(Phase.RAISE) / self.spec.phases.raise_s)
             # anchored on the striking point, as in the Kick phase: where the IK must tilt the
@@ -251,7 +250,8 @@ class OmniKick(Behavior):
             foot_down, com_back = self._unraise_progress(s)
             above = plan.sole_on_return_curve(1.0)
             sole = blend_poses(above, self.home, foot_down)
-            pelvis = blend_poses(previous, self.pelvis_start, com_back)
+            last = self._last_pelvis if self._last_pelvis is not None else self.lean.pelvis
+            pelvis = blend_poses(last, self.pelvis_start, com_back)
             target = self._unraise_com + com_back * (self.com_start - self._unraise_com)
             return self.body.solve(self.support, pelvis, sole, self.start_joints, target,
                                    p.com_iterations, p.yaw_iterations)

@@ -36,10 +36,11 @@ residuals are those of the returned angles (FK):
 * ``mode="position-first"``: position first, orientation second. When the position is
   reachable it is reached exactly, and the orientation error (the geodesic angle; with a
   ``twist_weight`` other than 1, the twist about the sole normal weighed that many times against
-  the tilt of the normal) is minimised over the one-parameter family of exact-position solutions: HipYawPitch searched (grid, then golden
-  section), hip roll/pitch and knee recomputed from it, ankle pitch/roll the best orientation
-  match within their limits. When it is not, the nearest position (bounded least squares from
-  grid seeds), then the same orientation search among the hip angles reaching that point.
+  the tilt of the normal) is minimised over the one-parameter family of exact-position
+  solutions: HipYawPitch searched (grid, then golden section), hip roll/pitch and knee
+  recomputed from it, ankle pitch/roll the best orientation match within their limits. When it
+  is not, the nearest position (bounded least squares from grid seeds), then the same
+  orientation search among the hip angles reaching that point.
 * ``mode="full"`` (default): the nearest pose in the metric
   ``|dp|^2 + (ORIENTATION_WEIGHT_M_PER_RAD * angle)^2`` (bounded least squares seeded by the
   position-first answer, plus grid seeds far out of reach). The small weight (1 degree ~ 0.17 mm)
@@ -183,14 +184,12 @@ class LegSolution(NamedTuple):
     @property
     def tilt_error_rad(self) -> float:
         """Angle between the target's and the reached sole normals (rad)."""
-        e = _relative_rotation(self.target, self.reached)
-        return atan2(hypot(e[2], e[5]), e[8])
+        return _tilt_of(_relative_rotation(self.target, self.reached))
 
     @property
     def yaw_error_rad(self) -> float:
         """Signed twist about the sole normal, reached minus target (rad, swing-twist split)."""
-        e = _relative_rotation(self.target, self.reached)
-        return atan2(e[3] - e[1], e[0] + e[4])
+        return _twist_of(_relative_rotation(self.target, self.reached))
 
     def joint_angles(self) -> dict[str, float]:
         """Angles by the manufacturer's joint name, e.g. {'LHipYawPitch': ..., ...}."""
@@ -649,6 +648,16 @@ def _relative_rotation(t: Sequence[float], r: Sequence[float]) -> tuple[float, .
                  + rows_t[2][i] * rows_r[2][j] for i in range(3) for j in range(3))
 
 
+def _tilt_of(e: Sequence[float]) -> float:
+    """The angle (rad) by which relative rotation e (9 row-major floats) tilts the z axis."""
+    return atan2(hypot(e[2], e[5]), e[8])
+
+
+def _twist_of(e: Sequence[float]) -> float:
+    """The signed twist (rad) of relative rotation e about the z axis (swing-twist split)."""
+    return atan2(e[3] - e[1], e[0] + e[4])
+
+
 def _log_jacobian_rows(e: Sequence[float], pose: Sequence[float], axes) -> list[list[float]]:
     """d log(R_t^T R) / dq (3 rows x 6): Jr^-1(e) R^T axis_i, with Jr^-1 = I + K/2 + c K^2."""
     angle = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
@@ -1000,9 +1009,7 @@ def _weighted_orientation_error(t, r, twist_weight: float) -> float:
     if twist_weight == 1.0:
         return _rotation_angle(t, r)
     e = _relative_rotation(t, r)
-    twist = atan2(e[3] - e[1], e[0] + e[4])
-    tilt = atan2(hypot(e[2], e[5]), e[8])
-    return hypot(twist_weight * twist, tilt)
+    return hypot(twist_weight * _twist_of(e), _tilt_of(e))
 
 
 def _orientation_error_for_yaw(g: LegGeometry, t, yaw: float, extra_starts: bool = True,
