@@ -6,7 +6,9 @@ fall:
   certain_tilt_deg: 45.0          # beyond this the robot is falling whatever the rate
   lying_tilt_deg: 60.0            # lying: tilted beyond this ...
   lying_still_radps: 0.3          # ... and turning slower than this ...
-  lying_still_s: 0.3              # ... for this long
+  lying_still_s: 0.1              # ... for this long. 0.3 before: after a back fall the robot
+  # rocks on its seat for about 0.9 s and the get-up waited 0.3 s more; with 0.1, bench walk's get-ups
+  # (seeds 0-7, 320) took 5.50 s on average instead of 5.77 (back 6.33 s instead of 6.53), none failed.
   max_fall_s: 3.0                 # the safe fall gives up waiting after this
   posture_blend_s: 0.15           # time to reach the protective posture
   # Falling forward: arms forward and bent to take the impact, head back, hips and knees bent.
