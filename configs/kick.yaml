@@ -115,9 +115,12 @@ planning:
   # The motors have speed limits (configs/robot: 4.2 rad/s for the rolls and HipYawPitch,
   # 6.4 rad/s for the pitches). A Kick phase that asks for more lags its path: across the
   # body the hip roll was asked for 6.7 rad/s, the foot fell 3 cm behind and below its path,
-  # hit the ground and missed the ball. The Kick phase is lengthened until no joint is asked
-  # for more than this share of its limit (speeds averaged over the window; checked at the
-  # step, along the curve, with the time law).
+  # hit the ground and missed the ball. The Kick phase is slowed where a joint would be asked
+  # for more than this share of its limit, and only there (speeds: the median over the window
+  # of the step speeds along the curve). Stretching the whole phase instead (until this tree)
+  # made the speed at contact hang on one joint's peak anywhere on the curve: the forward
+  # kicks from #1 (bench kick, seed 0) had Kick phases of 0.32 to 0.44 s, set by the knee's
+  # turn where the ankle leaves its limit early on the curve, and went 0.94 to 1.70 m.
   joint_speed_fraction: 0.9
   joint_speed_window_s: 0.03
   joint_speed_step_s: 0.005
@@ -160,15 +163,16 @@ planning:
 
 # Kick power: a requested distance picks the Kick phase's duration and the curve lengths by
 # linear interpolation in this table (fitted by `run_agent.py bench kick-power --calibrate`,
-# seed 0, 5 kicks per duration, from position #2 toward 0 deg, refitted after the Raise phase
-# was anchored on the striking point). Below about 0.26 s the distance no longer grows with a
-# flat sole (the planner lengthens the Kick phase to the joints' speed limits): 1.65 m at
-# most (0.22 s); farther kicks swing the sole (last entry), up to 45 deg from straight ahead.
+# seed 0, 5 kicks per duration, from position #2 toward 0 deg; refitted after the Kick phase was
+# slowed only where a joint limit binds: the sweep went 1.65/1.56/1.61/1.69/1.28/0.96/0.81/0.46 m
+# at 0.14/0.18/0.22/0.26/0.32/0.40/0.50/0.65 s). Below about 0.26 s the distance no longer grows
+# with a flat sole (the joints' speed limits bind along most of the curve): 1.69 m at most;
+# farther kicks swing the sole (last entry), up to 45 deg from straight ahead.
 power:
-  - {distance_m: 0.5, duration_s: 0.628, a: 0.08, b: 0.05}
-  - {distance_m: 1.0, duration_s: 0.397, a: 0.08, b: 0.05}
-  - {distance_m: 1.5, duration_s: 0.307, a: 0.08, b: 0.05}
-  - {distance_m: 1.65, duration_s: 0.22, a: 0.08, b: 0.05}   # measured 1.62 m (was labelled 2.0)
+  - {distance_m: 0.5, duration_s: 0.635, a: 0.08, b: 0.05}
+  - {distance_m: 1.0, duration_s: 0.39, a: 0.08, b: 0.05}
+  - {distance_m: 1.5, duration_s: 0.288, a: 0.08, b: 0.05}
+  - {distance_m: 1.65, duration_s: 0.26, a: 0.08, b: 0.05}   # measured 1.69 m
   # Farther: the forward kick optimised for distance (`optimize kick --objective distance
   # --budget 384 --seed 0`; `bench kick` #2 forward, 10 trials: 2.84 m, mean rest point
   # -0.5 deg off, no fall). It swings the sole by 36 deg and strikes lower; that change to

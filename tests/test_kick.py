@@ -9,7 +9,7 @@ import pytest
 
 from behaviors.kick.body import KickBody, rot_z, transform, yaw_of
 from behaviors.kick.phases import ORDER, Phase, inverse_time_law, next_phase, time_law
-from behaviors.kick.planner import (KickPlanner, Refusal, kick_curve, polygon_distance, strike_point,
+from behaviors.kick.planner import (KickPlanner, KickTiming, Refusal, kick_curve, polygon_distance, strike_point,
                                     swing_rotation)
 from behaviors.kick.power import table1_for, table1_for_direction, table1_for_distance
 from configs import CONFIG_DIR, ConfigError, load
@@ -419,20 +419,48 @@ def _plan_at(lean, spec, ball_s, direction_deg):
     return planner, posture, plan
 
 
-def test_the_kick_phase_is_lengthened_to_the_joints_speed_limits(lean, spec):
+def test_the_kick_phase_is_slowed_to_the_joints_speed_limits(lean, spec):
     """Across the body at Table 1's duration the hip and ankle rolls would be asked for more
-    than their 4.2 rad/s; the planner lengthens the Kick phase until they are not."""
+    than their 4.2 rad/s; the planner slows the Kick phase until they are not."""
     planner, posture, plan = _plan_at(lean, spec, (0.16, -0.07), 60.0)
     limits = spec.planning.joint_speed_fraction * planner.body.model.max_velocity
     assert np.all(planner.kick_joint_speeds(plan, posture.joints) <= 1.02 * limits)
     asked = table1_for(spec, 60.0).duration_s
-    assert plan.table1.duration_s > 1.2 * asked and any("lengthened" in n for n in plan.notes)
-    rushed = plan.table1.model_copy(update={"duration_s": asked})
-    plan.table1, lengthened = rushed, plan.table1
+    assert plan.table1.duration_s > 1.2 * asked and any("slowed" in n for n in plan.notes)
+    fitted = plan.table1, plan.kick_timing
+    plan.table1 = plan.table1.model_copy(update={"duration_s": asked})
+    plan.kick_timing = KickTiming.of_time_law(spec.time_law)
     try:
-        assert np.any(planner.kick_joint_speeds(plan, posture.joints) > limits)
+        rushed = planner.kick_joint_speeds(plan, posture.joints)
+        assert np.any(rushed > limits)
     finally:
-        plan.table1 = lengthened
+        plan.table1, plan.kick_timing = fitted
+    # Only where a joint needs it: the phase is shorter than the time law stretched evenly
+    # until its fastest joint keeps to its limit.
+    assert plan.table1.duration_s < 0.95 * asked * float(np.max(rushed / limits))
+
+
+def test_the_kick_keeps_its_time_law_where_no_joint_limit_binds(lean, spec):
+    """A slow kick (1 s) asks no joint for its limit: the timing is the time law's, and the
+    planned contact comes when the time law reaches the contact's curve parameter."""
+    planner, posture, home = lean
+    table1 = table1_for(spec, 0.0).model_copy(update={"duration_s": 1.0})
+    plan = planner.plan("left", posture.pelvis, home, posture.joints,
+                        np.array([0.16, -0.09, BALL_RADIUS]), 0.0, table1)
+    assert not isinstance(plan, Refusal), plan
+    assert plan.table1.duration_s == pytest.approx(1.0)
+    for s in (0.1, 0.3, 0.5, 0.7, 0.9):
+        assert plan.kick_parameter(s) == pytest.approx(time_law(spec.time_law, s), abs=1e-4)
+    assert plan.contact_time_s() == pytest.approx(
+        inverse_time_law(spec.time_law, plan.contact_fraction), abs=1e-3)
+
+
+def test_kick_timing_maps_fractions_to_curve_parameters_and_back():
+    timing = KickTiming(np.array([0.0, 0.5, 1.0]), np.array([0.0, 0.2, 1.0]))
+    assert timing.parameter_at(0.25) == pytest.approx(0.1)
+    assert timing.parameter_at(0.75) == pytest.approx(0.6)
+    assert timing.fraction_at(0.6) == pytest.approx(0.75)
+    assert timing.fraction_at(timing.parameter_at(0.3)) == pytest.approx(0.3)
 
 
 def test_kick_postures_do_not_flip_between_neighbouring_curve_points(lean, spec):

@@ -171,10 +171,11 @@ class OmniKick(Behavior):
     def _time_to_contact(self) -> float:
         """Seconds from now to the planned contact (the phases still to run)."""
         ph = self.spec.phases
-        plan = self.plan
-        table1 = plan.table1 if plan is not None else self.table1
-        contact = plan.contact_fraction if plan is not None else table1.a / (table1.a + table1.b)
-        kick = table1.duration_s * inverse_time_law(self.spec.time_law, contact)
+        if self.plan is not None:
+            kick = self.plan.contact_time_s()
+        else:  # before the first plan: Table 1's timing
+            t1 = self.table1
+            kick = t1.duration_s * inverse_time_law(self.spec.time_law, t1.a / (t1.a + t1.b))
         raise_s = ph.raise_s + ph.raise_hold_s
         remaining = {Phase.LEAN: ph.lean_s + raise_s, Phase.RAISE: raise_s}
         elapsed = self._time_s - self._phase_start
@@ -210,7 +211,7 @@ class OmniKick(Behavior):
                 s = 0.0
         if self.phase == Phase.KICK:
             self.log.planned_strike.append((world.time_s, self.plan.kick_curve(
-                time_law(self.spec.time_law, s))))
+                self.plan.kick_parameter(s))))
         if self.phase in SINGLE_SUPPORT:  # lead the lagging servos along the fast motions
             s += self.spec.phases.command_lead_s / self._duration(self.phase)
         if self.phase == Phase.UNRAISE:
@@ -239,7 +240,7 @@ class OmniKick(Behavior):
             # (two solutions, each one's pelvis leading to the other; bench kick, #1 at +45).
             previous = blend_poses(self.lean.pelvis, plan.kick_warm_start(0.0), carried)
         elif self.phase == Phase.KICK:
-            t = time_law(self.spec.time_law, s)
+            t = plan.kick_parameter(s)
             previous = plan.kick_warm_start(t)
             sole, anchor = plan.sole_on_kick_curve(t), plan.strike_offset
         elif self.phase == Phase.RETURN:

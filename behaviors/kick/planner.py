@@ -31,6 +31,30 @@ class Refusal:
     reason: str
 
 
+@dataclass(frozen=True)
+class KickTiming:
+    """When the Kick phase reaches each point of its curve: the curve parameter u at phase
+    fractions s (both increasing from 0 to 1; linear between the samples). Table 1's time law
+    where no joint limits it; slower only where a joint would outrun its speed limit
+    (:meth:`KickPlanner._fit_to_joint_speeds`)."""
+
+    fractions: np.ndarray
+    parameters: np.ndarray
+
+    @classmethod
+    def of_time_law(cls, name: str, samples: int = 200) -> "KickTiming":
+        s = np.linspace(0.0, 1.0, samples + 1)
+        return cls(s, np.array([time_law(name, float(x)) for x in s]))
+
+    def parameter_at(self, fraction: float) -> float:
+        """The curve parameter reached at `fraction` of the Kick phase."""
+        return float(np.interp(fraction, self.fractions, self.parameters))
+
+    def fraction_at(self, parameter: float) -> float:
+        """The fraction of the Kick phase at which the curve reaches `parameter`."""
+        return float(np.interp(parameter, self.parameters, self.fractions))
+
+
 @dataclass
 class KickPlan:
     """A checked plan for one kick. Curves give sole positions (raise, return) or the striking
@@ -54,10 +78,21 @@ class KickPlan:
     # kick_check_ts: each Kick posture is solved from their interpolation (kick_warm_start).
     kick_check_ts: np.ndarray | None = None
     kick_pelvises: list[np.ndarray] = field(default_factory=list)
+    # The Kick phase's timing along its curve (its duration: table1.duration_s), set by the
+    # planner: the time law, slowed where the joints' speed limits bind.
+    kick_timing: KickTiming | None = None
 
     @property
     def kick(self) -> str:
         return other(self.support)
+
+    def kick_parameter(self, fraction: float) -> float:
+        """The kick curve's parameter at `fraction` (0..1) of the Kick phase."""
+        return self.kick_timing.parameter_at(min(max(fraction, 0.0), 1.0))
+
+    def contact_time_s(self) -> float:
+        """Seconds from the start of the Kick phase to the planned contact."""
+        return self.table1.duration_s * self.kick_timing.fraction_at(self.contact_fraction)
 
     def swing_rad(self, t: float) -> float:
         """The sole's swing at kick curve parameter t (rad): Table 1's sole_swing_deg spread
@@ -95,6 +130,13 @@ class KickPlan:
         strike = self.kick_curve(t)
         rotation = swing_rotation(self.direction, self.swing_rad(t)) @ rot_z(self.foot_yaw)
         return transform(rotation, strike - rotation @ self.strike_offset)
+
+
+def over_windows(values: np.ndarray, window: int, reduce) -> np.ndarray:
+    """`reduce` (e.g. np.median) of `values` over the `window` samples centred on each sample
+    (fewer at the ends)."""
+    lo = window // 2
+    return np.array([reduce(values[max(0, k - lo):k + window - lo]) for k in range(len(values))])
 
 
 def turning(t: float) -> float:
@@ -263,7 +305,8 @@ class KickPlanner:
         return_curve = next(self._carry_routes(last_sole, above_home, ball, kick_side, support,
                                                forward_first=False))
         return KickPlan(support, fo, foot_yaw, start_yaw, strike, curve, raise_curve,
-                        return_curve, contact, np.asarray(ball, float), direction, table1)
+                        return_curve, contact, np.asarray(ball, float), direction, table1,
+                        kick_timing=KickTiming.of_time_law(self.spec.time_law))
 
     def _carry_routes(self, start: np.ndarray, end: np.ndarray, ball: np.ndarray,
                       kick_side: str, support: str, forward_first: bool = True
@@ -314,52 +357,78 @@ class KickPlanner:
 
     # --- timing ---------------------------------------------------------------------------
 
-    def kick_joint_speeds(self, plan: KickPlan, joints: np.ndarray) -> np.ndarray:
-        """Peak speed (rad/s) of each joint (JOINT_NAMES order) in the Kick phase as planned:
-        the IK along the curve, sampled every `joint_speed_step_s` of the phase through the
-        time law. A joint's speed at a sample is the median of its step speeds over
-        `joint_speed_window_s` around it: a one-step jump of the IK solution (where a limit
-        starts to bind) is caught up by the servo in a step or two whatever the duration, a
-        sustained overspeed is not."""
+    def _kick_joint_path(self, plan: KickPlan, joints: np.ndarray, steps: int) -> np.ndarray:
+        """The joint angles (rad, steps + 1 rows) at `steps` equal shares of the Kick phase as
+        the plan times it: the IK along the curve."""
         p = self.spec.planning
-        duration = plan.table1.duration_s
-        steps = max(2, int(math.ceil(duration / p.joint_speed_step_s)))
-        trajectory = []
+        path = []
         for s in np.linspace(0.0, 1.0, steps + 1):
-            t = time_law(self.spec.time_law, float(s))
+            t = plan.kick_parameter(float(s))
             posture = self.body.solve(plan.support, plan.kick_warm_start(t),
                                       plan.sole_on_kick_curve(t), joints,
                                       self.com_target(plan.support), p.com_iterations,
                                       p.yaw_iterations, anchor=plan.strike_offset)
-            trajectory.append(posture.joints)
-        speeds = np.abs(np.diff(np.array(trajectory), axis=0)) / (duration / steps)
-        window = min(steps, max(1, int(round(p.joint_speed_window_s * steps / duration))))
+            path.append(posture.joints)
+        return np.array(path)
+
+    def _steps(self, duration: float) -> int:
+        return max(2, int(math.ceil(duration / self.spec.planning.joint_speed_step_s)))
+
+    def _window(self, steps: int, duration: float) -> int:
+        return min(steps, max(1, int(round(self.spec.planning.joint_speed_window_s * steps / duration))))
+
+    def kick_joint_speeds(self, plan: KickPlan, joints: np.ndarray) -> np.ndarray:
+        """Peak speed (rad/s) of each joint (JOINT_NAMES order) in the Kick phase as planned:
+        the IK along the curve, sampled every `joint_speed_step_s` of the phase through the
+        plan's timing. A joint's speed at a sample is the median of its step speeds over
+        `joint_speed_window_s` around it: a one-step jump of the IK solution (where a limit
+        starts to bind) is caught up by the servo in a step or two whatever the duration, a
+        sustained overspeed is not."""
+        duration = plan.table1.duration_s
+        steps = self._steps(duration)
+        speeds = np.abs(np.diff(self._kick_joint_path(plan, joints, steps), axis=0)) / (duration / steps)
+        window = self._window(steps, duration)
         medians = [np.median(speeds[k:k + window], axis=0) for k in range(steps - window + 1)]
         return np.max(medians, axis=0)
 
     def _fit_to_joint_speeds(self, plan: KickPlan, joints: np.ndarray) -> str | None:
-        """Lengthen the Kick phase so that no joint is asked for more than
-        `joint_speed_fraction` of its speed limit: a servo that cannot keep up leaves the foot
-        behind and below its path (the speeds scale as 1 / duration along the same path).
-        None when that is done; what is wrong when it would need more than
-        `max_kick_lengthening` times the duration asked: then the joints' path jumps
-        somewhere (the IK switches between postures), which no duration makes followable."""
+        """Slow the Kick phase down where a joint would be asked for more than
+        `joint_speed_fraction` of its speed limit, and only there: a servo that cannot keep up
+        leaves the foot behind and below its path; elsewhere, and so at contact where no joint
+        limits it, the foot keeps Table 1's timing. (Stretching the whole phase instead made
+        the contact speed hang on the one joint's peak anywhere on the curve: forward kicks
+        from #1 went 0.94 to 1.70 m.) Each step of the phase is lengthened to what its fastest
+        joint needs, taken as the median over `joint_speed_window_s` (a one-step jump of the
+        IK is caught up by the servo whatever the duration), and the stretch spread over that
+        window. None when that is done; what is wrong when the phase would last more than
+        `max_kick_lengthening` times its duration asked: then the joints' path jumps somewhere
+        (the IK switches between postures), which no timing makes followable."""
         p = self.spec.planning
         limits = p.joint_speed_fraction * self.body.model.max_velocity
         planned = plan.table1.duration_s
-        for _ in range(2):  # the averaging window moves along the path with the duration
-            ratio = float(np.max(self.kick_joint_speeds(plan, joints) / limits))
-            if ratio <= 1.0:
+        for _ in range(3):  # the window and the steps move with the timing
+            duration = plan.table1.duration_s
+            steps = self._steps(duration)
+            path = self._kick_joint_path(plan, joints, steps)
+            step_s = duration / steps
+            need = np.max(np.abs(np.diff(path, axis=0)) / limits, axis=1) / step_s  # stretch per step
+            window = self._window(steps, duration)
+            stretch = np.maximum(1.0, over_windows(need, window, np.median))
+            stretch = over_windows(stretch, window, np.max)  # eased in and out over the window
+            if np.all(stretch <= 1.0 + 1e-3):
                 break
-            needed = plan.table1.duration_s * ratio
+            times = np.concatenate([[0.0], np.cumsum(stretch * step_s)])
+            needed = float(times[-1])
             if needed > p.max_kick_lengthening * planned:
                 return (f"kick curve: the joints would need {needed:.2f} s (a jump of the "
                         f"posture along the curve), more than {p.max_kick_lengthening:g} times "
                         f"the {planned:.2f} s asked")
+            parameters = [plan.kick_parameter(float(x)) for x in np.linspace(0.0, 1.0, steps + 1)]
+            plan.kick_timing = KickTiming(times / needed, np.array(parameters))
             plan.table1 = plan.table1.model_copy(update={"duration_s": needed})
         if plan.table1.duration_s > planned:
-            plan.notes.append(f"Kick phase lengthened from {planned:.3f} s to "
-                              f"{plan.table1.duration_s:.3f} s for the joints' speed limits")
+            plan.notes.append(f"Kick phase slowed from {planned:.3f} s to "
+                              f"{plan.table1.duration_s:.3f} s where the joints' speed limits bind")
         return None
 
     # --- checking -------------------------------------------------------------------------

@@ -86,7 +86,7 @@ def calibrate(args, bench) -> dict:
     if len(kicked) < 2:
         raise CommandError("kick-power --calibrate: fewer than two durations kicked; no fit")
     durations, distances = np.array(sorted(kicked)).T
-    # Below some duration the Kick phase is lengthened to the joints' speed limits (see
+    # Below some duration the Kick phase is slowed to the joints' speed limits (see
     # KickPlanner._fit_to_joint_speeds): the distance stops growing. Only the durations from
     # the farthest kick up are fitted; a farther request gets the farthest kick.
     farthest = int(np.argmax(distances))
