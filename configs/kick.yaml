@@ -22,10 +22,12 @@ table1:
   sole_swing_deg: 0.0
   # Ours, a calibration: the ball goes this much (deg) farther toward the support foot than the
   # striking face points (the plan's face normal is within 0.1 deg of the direction asked; the
-  # rest happens in the contact). Fitted on `bench kick --seed 1` (tree of this entry, without
-  # the offsets: the mean over the cells of each direction, both feet mirrored: +0.7 at 0 deg,
-  # +1.0 at 45, -0.4 at 90); `bench kick` with its default seed 0 is the held-out measurement.
-  aim_offset_deg: 0.7
+  # rest happens in the contact). Fitted on `bench kick --seed 1`: the mean signed error of the
+  # kicks of each direction, both feet mirrored, added to the offsets of that run (first fit,
+  # without offsets: +0.7 at 0 deg, +1.0 at 45, -0.4 at 90; refitted when the Kick phase came
+  # to be slowed only where a joint limit binds, whose seed-1 run left +0.43, +0.94 and +0.21);
+  # `bench kick` with its default seed 0, and seed 2, are the held-out measurements.
+  aim_offset_deg: 1.1
 
 # Table 1 for other directions (the paper tuned its parameters by hand for each test). The
 # direction is measured from the kicking foot's forward axis toward the support foot (+90: the
@@ -37,8 +39,8 @@ table1:
 table1_by_direction:
   # outward kicks (the outer side, or the front turned outward) are not calibrated: aim_offset 0
   - {inward_deg: -45, aim_offset_deg: 0.0}
-  - {inward_deg: 45, strike_shift_m: 0.0, sole_swing_deg: 0.0, aim_offset_deg: 1.0}
-  - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.14, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: -0.4}
+  - {inward_deg: 45, strike_shift_m: 0.0, sole_swing_deg: 0.0, aim_offset_deg: 1.9}
+  - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.14, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: -0.2}
 
 curve: cubic            # linear | quadratic | cubic (quadratic uses hP0, hP1 and hP3)
 time_law: smoothstep    # how the curve parameter runs in time during the Kick phase
