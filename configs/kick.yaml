@@ -129,7 +129,8 @@ planning:
   # Where the IK switches between two postures along the curve, the joints jump: that speed
   # does not fall with the duration (the Kick phase was once lengthened to 31 s, the foot
   # crawling past the ball without touching it). Such a curve is rejected and the next
-  # candidate tried.
+  # candidate tried: one that some part of the curve would have to run more than this many
+  # times slower than asked (the phase is slowed locally, so its total says little).
   max_kick_lengthening: 3.0
   # Where a flat sole is out of the joint limits the IK tilts it (position first). A tilt in
   # roll or pitch leaves a flat face's horizontal normal, and so the kick direction, unchanged;
@@ -174,11 +175,12 @@ power:
   - {distance_m: 0.5, duration_s: 0.635, a: 0.08, b: 0.05}
   - {distance_m: 1.0, duration_s: 0.39, a: 0.08, b: 0.05}
   - {distance_m: 1.5, duration_s: 0.288, a: 0.08, b: 0.05}
-  - {distance_m: 1.65, duration_s: 0.26, a: 0.08, b: 0.05}   # measured 1.69 m
+  - {distance_m: 1.65, duration_s: 0.26, a: 0.08, b: 0.05}   # set by hand: the sweep's farthest point (1.69 m)
   # Farther: the forward kick optimised for distance (`optimize kick --objective distance
   # --budget 384 --seed 0`; `bench kick` #2 forward, 10 trials: 2.84 m, mean rest point
-  # -0.5 deg off, no fall). It swings the sole by 36 deg and strikes lower; that change to
-  # Table 1 fades out toward 45 deg.
+  # -0.5 deg off, no fall; with the Kick phase slowed only where a limit binds, one kick
+  # each from (0.15, -0.05) with seeds 0 to 2: 2.85, 2.68, 2.93 m). It swings the sole by
+  # 36 deg and strikes lower; that change to Table 1 fades out toward 45 deg.
   # Its aim is not calibrated (aim_offset_deg 0: the offsets of Table 1 were fitted on the flat-sole kick).
   - {distance_m: 2.8, duration_s: 0.144, a: 0.064, b: 0.06, hP0: 0.036, hP1: 0.025, hP2: 0.037, hP3: 0.07, strike_shift_m: -0.002, sole_swing_deg: 36.0, aim_offset_deg: 0.0}
 
@@ -257,7 +259,7 @@ reposition:
     ball_spot: [0.15, -0.05]
     # One kick each, 2.8 m asked, over a 1 cm grid: 2.4 to 2.9 m within 1 cm of the spot, but
     # 1.9 to 2.3 m with the ball at x 0.17 to 0.18 (the Kick phase lengthened from 0.16 to
-    # 0.20-0.24 s for the joints' speed limits). The walks of `bench pass` at 3 m (seed 0), 2 cm
+    # 0.20-0.24 s for the joints' speed limits; measured while the whole phase was stretched). The walks of `bench pass` at 3 m (seed 0), 2 cm
     # tolerance, left it at x 0.163 to 0.188, and the passes stopped 0.4 to 1.0 m short. The
     # far kick's walks stop within this, and a ball left farther off is walked to again (the
     # last steps carry the robot on by 1 to 4 cm): 3 m passes 5 of 7, 2 m 7 of 7. Only for

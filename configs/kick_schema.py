@@ -112,8 +112,8 @@ class PlanningSpec(Strict):
     joint_speed_window_s: float = Field(gt=0, description="joint speeds are averaged over this "
                                         "(a servo catches up a one-step jump)")
     joint_speed_step_s: float = Field(gt=0, description="time step of the joint speed check")
-    max_kick_lengthening: float = Field(ge=1, description="a Kick phase that must be longer than "
-                                        "this times the duration asked is refused")
+    max_kick_lengthening: float = Field(ge=1, description="a kick curve any part of which must "
+                                        "run more than this many times slower than asked is refused")
     max_sole_tilt_deg: float = Field(ge=0, description="accepted sole tilt on the kick curve "
                                      "near contact")
     flat_sole_window: float = Field(ge=0, le=1, description="curve parameter either side of "

@@ -9,7 +9,7 @@ import pytest
 
 from behaviors.kick.body import KickBody, rot_z, transform, yaw_of
 from behaviors.kick.phases import ORDER, Phase, inverse_time_law, next_phase, time_law
-from behaviors.kick.planner import (KickPlanner, KickTiming, Refusal, kick_curve, polygon_distance, strike_point,
+from behaviors.kick.planner import (KickPlanner, KickTiming, Refusal, largest_slowdown, kick_curve, polygon_distance, strike_point,
                                     swing_rotation)
 from behaviors.kick.power import table1_for, table1_for_direction, table1_for_distance
 from configs import CONFIG_DIR, ConfigError, load
@@ -436,8 +436,22 @@ def test_the_kick_phase_is_slowed_to_the_joints_speed_limits(lean, spec):
     finally:
         plan.table1, plan.kick_timing = fitted
     # Only where a joint needs it: the phase is shorter than the time law stretched evenly
-    # until its fastest joint keeps to its limit.
+    # until its fastest joint keeps to its limit, and part of the curve runs as asked.
     assert plan.table1.duration_s < 0.95 * asked * float(np.max(rushed / limits))
+    law = KickTiming.of_time_law(spec.time_law)
+    u = plan.kick_timing.parameters
+    ratios = (np.diff(plan.kick_timing.fractions) * plan.table1.duration_s
+              / np.diff([law.fraction_at(float(x)) * asked for x in u]))
+    assert ratios.min() == pytest.approx(1.0, abs=0.02) and ratios.max() > 1.2
+
+
+def test_largest_slowdown_finds_the_stretch_of_curve_run_slowest():
+    """One interval run 5 times slower than asked, the others as asked: 5, there."""
+    asked = KickTiming(np.linspace(0.0, 1.0, 5), np.linspace(0.0, 1.0, 5))
+    taken = np.array([0.25, 0.25, 1.25, 0.25])  # seconds per interval; asked: 0.25 each
+    slowed = KickTiming(np.concatenate([[0.0], np.cumsum(taken)]) / taken.sum(), np.linspace(0.0, 1.0, 5))
+    slowdown, where = largest_slowdown(slowed, float(taken.sum()), asked, 1.0)
+    assert slowdown == pytest.approx(5.0) and where == pytest.approx(0.625)
 
 
 def test_the_kick_keeps_its_time_law_where_no_joint_limit_binds(lean, spec):
@@ -551,12 +565,12 @@ def test_the_sole_swing_keeps_the_striking_face_pointing_at_the_target(direction
 
 
 def _contact_speed(plan, spec):
-    """Speed (m/s) of the striking point at contact, through the time law."""
-    s = np.linspace(0.0, 1.0, 4001)
-    t = np.array([time_law(spec.time_law, float(u)) for u in s])
-    k = int(np.argmin(np.abs(t - plan.contact_fraction)))
-    step = np.linalg.norm(plan.kick_curve(t[k + 1]) - plan.kick_curve(t[k - 1]))
-    return step / (2 * (s[1] - s[0]) * plan.table1.duration_s)
+    """Speed (m/s) of the striking point at contact, through the plan's timing."""
+    h = 1e-3
+    s = plan.kick_timing.fraction_at(plan.contact_fraction)
+    step = np.linalg.norm(plan.kick_curve(plan.kick_parameter(s + h))
+                          - plan.kick_curve(plan.kick_parameter(s - h)))
+    return step / (2 * h * plan.table1.duration_s)
 
 
 def test_the_sole_swing_lets_the_foot_strike_faster_within_the_joint_speed_limits(lean, spec):

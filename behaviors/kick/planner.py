@@ -31,7 +31,7 @@ class Refusal:
     reason: str
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class KickTiming:
     """When the Kick phase reaches each point of its curve: the curve parameter u at phase
     fractions s (both increasing from 0 to 1; linear between the samples). Table 1's time law
@@ -72,15 +72,15 @@ class KickPlan:
     ball: np.ndarray
     direction: float
     table1: Table1
+    # The Kick phase's timing along its curve (its duration: table1.duration_s): the time law,
+    # slowed where the joints' speed limits bind (KickPlanner._fit_to_joint_speeds).
+    kick_timing: KickTiming
     check_margin_m: float = 0.0
     notes: list[str] = field(default_factory=list)
     # The pelvis (S) of the checked postures along the kick curve, at curve parameters
     # kick_check_ts: each Kick posture is solved from their interpolation (kick_warm_start).
     kick_check_ts: np.ndarray | None = None
     kick_pelvises: list[np.ndarray] = field(default_factory=list)
-    # The Kick phase's timing along its curve (its duration: table1.duration_s), set by the
-    # planner: the time law, slowed where the joints' speed limits bind.
-    kick_timing: KickTiming | None = None
 
     @property
     def kick(self) -> str:
@@ -130,6 +130,19 @@ class KickPlan:
         strike = self.kick_curve(t)
         rotation = swing_rotation(self.direction, self.swing_rad(t)) @ rot_z(self.foot_yaw)
         return transform(rotation, strike - rotation @ self.strike_offset)
+
+
+def largest_slowdown(timing: KickTiming, duration: float, asked: KickTiming,
+                     asked_duration: float) -> tuple[float, float]:
+    """How many times longer than `asked` (over `asked_duration` s) `timing` (over `duration`
+    s) takes for the same stretch of curve, at most; and the curve parameter there. Compared
+    over the intervals between `timing`'s samples."""
+    u = timing.parameters
+    taken = np.diff(timing.fractions) * duration
+    planned = np.diff([asked.fraction_at(float(x)) for x in u]) * asked_duration
+    ratios = taken / np.maximum(planned, 1e-12)
+    k = int(np.argmax(ratios))
+    return float(ratios[k]), float(0.5 * (u[k] + u[k + 1]))
 
 
 def over_windows(values: np.ndarray, window: int, reduce) -> np.ndarray:
@@ -394,19 +407,22 @@ class KickPlanner:
     def _fit_to_joint_speeds(self, plan: KickPlan, joints: np.ndarray) -> str | None:
         """Slow the Kick phase down where a joint would be asked for more than
         `joint_speed_fraction` of its speed limit, and only there: a servo that cannot keep up
-        leaves the foot behind and below its path; elsewhere, and so at contact where no joint
-        limits it, the foot keeps Table 1's timing. (Stretching the whole phase instead made
-        the contact speed hang on the one joint's peak anywhere on the curve: forward kicks
-        from #1 went 0.94 to 1.70 m.) Each step of the phase is lengthened to what its fastest
-        joint needs, taken as the median over `joint_speed_window_s` (a one-step jump of the
-        IK is caught up by the servo whatever the duration), and the stretch spread over that
-        window. None when that is done; what is wrong when the phase would last more than
-        `max_kick_lengthening` times its duration asked: then the joints' path jumps somewhere
-        (the IK switches between postures), which no timing makes followable."""
+        leaves the foot behind and below its path. Where no joint limits it the foot keeps
+        Table 1's timing, and so it does at contact unless a joint limits it there too (at the
+        default power the ankle does, a little: the forward kick's phase goes from 0.25 to
+        about 0.29 s, the contact speed then set by the ankle's limit). Stretching the whole
+        phase instead made the contact speed hang on the one joint's peak anywhere on the curve:
+        the forward kicks from #1 went 0.94 to 1.70 m. Each step of the phase is lengthened to
+        what its fastest joint needs, taken as the median over `joint_speed_window_s` (a
+        one-step jump of the IK is caught up by the servo whatever the duration), and the
+        slowed stretch widened by that window on either side. None when that is done; what is
+        wrong when some part of the curve would have to run more than `max_kick_lengthening`
+        times slower than asked: then the joints' path jumps there (the IK switches between
+        postures), which no timing makes followable, or the duration asked is far too short."""
         p = self.spec.planning
         limits = p.joint_speed_fraction * self.body.model.max_velocity
-        planned = plan.table1.duration_s
-        for _ in range(3):  # the window and the steps move with the timing
+        planned, asked = plan.table1.duration_s, plan.kick_timing
+        for _ in range(4):  # the window and the steps move with the timing
             duration = plan.table1.duration_s
             steps = self._steps(duration)
             path = self._kick_joint_path(plan, joints, steps)
@@ -414,18 +430,19 @@ class KickPlanner:
             need = np.max(np.abs(np.diff(path, axis=0)) / limits, axis=1) / step_s  # stretch per step
             window = self._window(steps, duration)
             stretch = np.maximum(1.0, over_windows(need, window, np.median))
-            stretch = over_windows(stretch, window, np.max)  # eased in and out over the window
+            stretch = over_windows(stretch, window, np.max)
             if np.all(stretch <= 1.0 + 1e-3):
                 break
             times = np.concatenate([[0.0], np.cumsum(stretch * step_s)])
-            needed = float(times[-1])
-            if needed > p.max_kick_lengthening * planned:
-                return (f"kick curve: the joints would need {needed:.2f} s (a jump of the "
-                        f"posture along the curve), more than {p.max_kick_lengthening:g} times "
-                        f"the {planned:.2f} s asked")
             parameters = [plan.kick_parameter(float(x)) for x in np.linspace(0.0, 1.0, steps + 1)]
-            plan.kick_timing = KickTiming(times / needed, np.array(parameters))
-            plan.table1 = plan.table1.model_copy(update={"duration_s": needed})
+            plan.kick_timing = KickTiming(times / times[-1], np.array(parameters))
+            plan.table1 = plan.table1.model_copy(update={"duration_s": float(times[-1])})
+            slowdown, where = largest_slowdown(plan.kick_timing, plan.table1.duration_s, asked, planned)
+            if slowdown > p.max_kick_lengthening:
+                return (f"kick curve: the joints would need it {slowdown:.1f} times slower than "
+                        f"asked near curve parameter {where:.2f} (more than "
+                        f"{p.max_kick_lengthening:g}: a jump of the posture along the curve, or "
+                        f"a Kick phase of {planned:.2f} s far too short for the speed limits)")
         if plan.table1.duration_s > planned:
             plan.notes.append(f"Kick phase slowed from {planned:.3f} s to "
                               f"{plan.table1.duration_s:.3f} s where the joints' speed limits bind")
