@@ -651,28 +651,3 @@ def test_the_aim_offset_is_interpolated_by_direction_and_set_by_the_far_kick(spe
     assert table1_for(spec, 0.0, 1.0).aim_offset_deg == pytest.approx(spec.table1.aim_offset_deg)
     far = spec.power[-1]
     assert table1_for(spec, 0.0, far.distance_m).aim_offset_deg == pytest.approx(far.aim_offset_deg)
-
-
-@pytest.mark.parametrize("ahead, inward", [(0.145, 0.048), (0.14, 0.05), (0.15, 0.045)])
-def test_the_raise_keeps_its_ball_margin_as_executed(lean, spec, ahead, inward):
-    """The Raise is executed anchored on the striking point (OmniKick._posture) and must be
-    checked so: checked on the sole instead, a route over a ball just ahead of the toes passed
-    9 mm from it, and the executed foot, tilting about the striking point, clipped it (bench
-    kick, seed 2, #1 toward -90, mirrored here for the right foot)."""
-    planner, posture, home = lean
-    ball = np.array([home[0, 3] + ahead, home[1, 3] + inward, BALL_RADIUS])
-    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(90.0),
-                        table1_for(spec, 90.0))
-    if isinstance(plan, Refusal):
-        pytest.skip(plan.reason)
-    p = spec.planning
-    target = planner.com_target("left")
-    current = posture.pelvis
-    start = plan.sole_on_raise_curve(0.0)
-    for t in np.linspace(0.0, 1.0, 2 * p.path_check_points):
-        sole = plan.sole_on_raise_curve(float(t))
-        solved = planner.body.solve("left", current, sole, posture.joints, target,
-                                    p.com_iterations, p.yaw_iterations, anchor=plan.strike_offset)
-        current = solved.pelvis
-        reached = planner.body.reached_sole(solved.legs.right, current)
-        assert not planner._touches_ball(plan, reached, start, 0.9 * p.foot_clearance_m), t

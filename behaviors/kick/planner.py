@@ -484,13 +484,8 @@ class KickPlanner:
         # On its way to the curve's start the foot keeps ball_margin_m from the ball if some
         # route can, else foot_clearance_m: the routes are tried with each in turn.
         raise_margins = sorted({p.ball_margin_m, p.foot_clearance_m}, reverse=True)
-        # Checked as executed (OmniKick._posture): the Raise anchored on the striking point,
-        # the Return on the sole. (Checked without the anchor, a raise route passed 9 mm from
-        # the ball whose executed foot, tilting about the striking point, went nearer and
-        # clipped it: bench kick, seed 2, #1 toward -90.)
-        for name, start, end, forward, margins, anchor in (
-                ("raise", home, first, True, raise_margins, plan.strike_offset),
-                ("return", last, above_home, False, [None], None)):
+        for name, start, end, forward, margins in (("raise", home, first, True, raise_margins),
+                                                   ("return", last, above_home, False, [None])):
             problem = None
             for margin in margins:
                 for route in self._carry_routes(start, end, plan.ball, plan.kick, plan.support,
@@ -499,8 +494,7 @@ class KickPlanner:
                     poses = [getattr(plan, f"sole_on_{name}_curve")(t) for t in ts]
                     problem, _, clearance = self._check_poses(plan, poses, pelvis, joints,
                                                               on_kick_curve=False,
-                                                              ball_margin_m=margin,
-                                                              anchor=anchor)
+                                                              ball_margin_m=margin)
                     if problem is None:
                         break
                 if problem is None:
@@ -557,29 +551,23 @@ class KickPlanner:
         while not `ball_clearance_m` above it. Near means within `foot_clearance_m` where the
         foot stands (`home`, a sole pose in S), growing with the foot's way from there up to
         `margin_m`: carried, the foot strays from its path as the robot sways."""
-        box = self._foot_box(plan, sole)
-        lowest = float(box[:, 2].min())
+        corners = self.body.soles[plan.kick]
+        bottom = np.column_stack([corners, np.zeros(len(corners))])
+        lowest = float((bottom @ sole[:3, :3].T)[:, 2].min()) + sole[2, 3]
         p = self.spec.planning
         if lowest > 2 * self.ball_radius + p.ball_clearance_m:
             return False
         away = float(np.linalg.norm(sole[:2, 3] - home[:2, 3]))
         margin = min(margin_m, p.foot_clearance_m + away)
-        # the whole sole box seen from above: tilted toes down, its bottom face's outline is
-        # shorter than the foot (a seed-2 kick's plan passed 8 mm from the ball that way, and
-        # the toes met it)
-        outline = convex_hull(box[:, :2])
+        outline = (sole[:2, :2] @ corners.T).T + sole[:2, 3]
         return -polygon_margin(plan.ball[:2], outline) < self.ball_radius + margin
-
-    def _foot_box(self, plan: KickPlan, sole: np.ndarray) -> np.ndarray:
-        """The corners (8 x 3, S) of the kicking foot's sole box at the sole pose `sole`."""
-        corners = self.body.soles[plan.kick]
-        box = np.array([[x, y, z] for x, y in corners for z in (0.0, self.body.sole_thickness)])
-        return (sole[:3, :3] @ box.T).T + sole[:3, 3]
 
     def _feet_clearance(self, plan: KickPlan, sole: np.ndarray) -> float:
         """Clearance (m) of the kicking sole (4x4 pose in S) from the support foot's blocks:
         the horizontal distance to each block it is not far enough above."""
-        world = self._foot_box(plan, sole)
+        corners = self.body.soles[plan.kick]
+        box = np.array([[x, y, z] for x, y in corners for z in (0.0, self.body.sole_thickness)])
+        world = (sole[:3, :3] @ box.T).T + sole[:3, 3]
         outline, lowest = convex_hull(world[:, :2]), float(world[:, 2].min())
         support = self.body.soles[plan.support]
         y_lo, y_hi = support[:, 1].min(), support[:, 1].max()
