@@ -146,8 +146,8 @@ def largest_slowdown(timing: KickTiming, duration: float, asked: KickTiming,
 
 
 def over_windows(values: np.ndarray, window: int, reduce) -> np.ndarray:
-    """`reduce` (e.g. np.median) of `values` over the `window` samples centred on each sample
-    (fewer at the ends)."""
+    """`reduce` (e.g. np.median) of `values` over the `window` samples (along the first axis)
+    centred on each sample (fewer at the ends)."""
     lo = window // 2
     return np.array([reduce(values[max(0, k - lo):k + window - lo]) for k in range(len(values))])
 
@@ -396,12 +396,12 @@ class KickPlanner:
         plan's timing. A joint's speed at a sample is the median of its step speeds over
         `joint_speed_window_s` around it: a one-step jump of the IK solution (where a limit
         starts to bind) is caught up by the servo in a step or two whatever the duration, a
-        sustained overspeed is not."""
+        sustained overspeed is not. (The planner slows the phase by the same measure; this is
+        the check of its result.)"""
         duration = plan.table1.duration_s
         steps = self._steps(duration)
         speeds = np.abs(np.diff(self._kick_joint_path(plan, joints, steps), axis=0)) / (duration / steps)
-        window = self._window(steps, duration)
-        medians = [np.median(speeds[k:k + window], axis=0) for k in range(steps - window + 1)]
+        medians = over_windows(speeds, self._window(steps, duration), lambda w: np.median(w, axis=0))
         return np.max(medians, axis=0)
 
     def _fit_to_joint_speeds(self, plan: KickPlan, joints: np.ndarray) -> str | None:
