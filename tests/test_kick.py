@@ -9,7 +9,8 @@ import pytest
 
 from behaviors.kick.body import KickBody, rot_z, transform, yaw_of
 from behaviors.kick.phases import ORDER, Phase, inverse_time_law, next_phase, time_law
-from behaviors.kick.planner import (KickPlanner, KickTiming, Refusal, largest_slowdown, kick_curve, polygon_distance, strike_point,
+from behaviors.kick.planner import (KickPlanner, KickTiming, Refusal, kick_curve,
+                                    largest_slowdown, polygon_distance, strike_point,
                                     swing_rotation)
 from behaviors.kick.power import table1_for, table1_for_direction, table1_for_distance
 from configs import CONFIG_DIR, ConfigError, load
@@ -564,7 +565,7 @@ def test_the_sole_swing_keeps_the_striking_face_pointing_at_the_target(direction
     assert front[2] < 0  # a front kick swings toes down before contact
 
 
-def _contact_speed(plan, spec):
+def _contact_speed(plan):
     """Speed (m/s) of the striking point at contact, through the plan's timing."""
     h = 1e-3
     s = plan.kick_timing.fraction_at(plan.contact_fraction)
@@ -585,7 +586,7 @@ def test_the_sole_swing_lets_the_foot_strike_faster_within_the_joint_speed_limit
         plan = planner.plan("left", posture.pelvis, home, posture.joints,
                             np.array([0.15, -0.06, BALL_RADIUS]), 0.0, t1)
         assert not isinstance(plan, Refusal), plan.reason
-        speeds[swing] = _contact_speed(plan, spec)
+        speeds[swing] = _contact_speed(plan)
     assert speeds[30.0] > 1.25 * speeds[0.0], speeds
     contact = plan.sole_on_kick_curve(plan.contact_fraction)
     assert np.allclose(contact[:3, 2], [0.0, 0.0, 1.0])  # flat
