@@ -152,6 +152,16 @@ planning:
   # at 59 deg); with this margin the foot goes sideways first, then forward. Where no route
   # keeps it (#2 toward +45), they are tried again with foot_clearance_m.
   ball_margin_m: 0.02
+  # Carried to the curve's start, the sole is held by its ankle (as checked against the ball
+  # and the other foot), then, from this raise curve parameter on, eased over to being held by
+  # the striking point, as on the kick curve. Anchored all the way instead, the foot went 10 mm
+  # nearer the ball than checked and clipped it (bench kick seed 2, #1 toward -90).
+  raise_anchor_from: 0.6
+  # Carried to the curve's start or back, the foot may fall short of its route by this much
+  # (the IK's nearest pose; the clearances are checked where it actually goes): held by the
+  # striking point near the curve's start, the leg's reach ends about 1 cm short of the route
+  # in some kicks toward +45 (from #1), which were executed so before the Raise was checked so.
+  carry_miss_m: 0.015
   max_reach_m: 0.35           # balls farther than this from the support sole are refused
   replan_threshold_m: 0.03    # during Lean; once the foot is off the ground the plan holds
   max_ball_speed_mps: 0.6

@@ -124,6 +124,10 @@ class PlanningSpec(Strict):
     ball_clearance_m: float = Field(ge=0, description="over the ball when carried past it")
     ball_margin_m: float = Field(ge=0, description="beside the ball, seen from above, while "
                                                    "carried to the kick curve's start")
+    carry_miss_m: float = Field(ge=0, description="how far the carried foot may fall short of "
+                                "its raise or return route (m)")
+    raise_anchor_from: float = Field(ge=0, le=1, description="raise curve parameter from which "
+                                     "the striking point is eased in as the IK's anchor")
     max_reach_m: float = Field(gt=0, description="balls farther from the support sole are refused")
     foot_clearance_m: float = Field(ge=0, description="between the feet, seen from above")
     replan_threshold_m: float = Field(gt=0, description="ball displacement that triggers it")

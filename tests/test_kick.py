@@ -10,11 +10,12 @@ import pytest
 from behaviors.kick.body import KickBody, rot_z, transform, yaw_of
 from behaviors.kick.phases import ORDER, Phase, inverse_time_law, next_phase, time_law
 from behaviors.kick.planner import (KickPlanner, KickTiming, Refusal, kick_curve,
-                                    largest_slowdown, polygon_distance, strike_point,
-                                    swing_rotation)
+                                    largest_slowdown, polygon_distance,
+                                    raise_anchor_weight, strike_point, swing_rotation)
 from behaviors.kick.power import table1_for, table1_for_direction, table1_for_distance
 from configs import CONFIG_DIR, ConfigError, load
 from configs.kick_schema import KickSpec
+from agent.interface import JOINT_INDEX
 
 BALL_RADIUS = 0.042
 
@@ -524,6 +525,7 @@ def test_raise_and_return_postures_do_not_depend_on_the_last_cycles_pelvis(lean,
         last[:3, :3] = last[:3, :3] @ rot_z(turn)
         last[:2, 3] += [0.01 * math.cos(turn), 0.01]
         kick._last_pelvis = last
+        kick._last_hip_yaw_pitch = None  # no motor-speed window: the pelvis alone is tested
         answers.append(kick._posture(0.9).joints)
     assert np.allclose(answers[0], answers[1])
 
@@ -652,3 +654,129 @@ def test_the_aim_offset_is_interpolated_by_direction_and_set_by_the_far_kick(spe
     assert table1_for(spec, 0.0, 1.0).aim_offset_deg == pytest.approx(spec.table1.aim_offset_deg)
     far = spec.power[-1]
     assert table1_for(spec, 0.0, far.distance_m).aim_offset_deg == pytest.approx(far.aim_offset_deg)
+
+
+def test_the_raise_anchor_weight_eases_from_the_ankle_to_the_striking_point():
+    assert raise_anchor_weight(0.0, 0.6) == 0.0
+    assert raise_anchor_weight(0.6, 0.6) == 0.0
+    assert raise_anchor_weight(0.8, 0.6) == pytest.approx(0.5)
+    assert raise_anchor_weight(1.0, 0.6) == pytest.approx(1.0)
+    weights = [raise_anchor_weight(t, 0.6) for t in np.linspace(0.0, 1.0, 21)]
+    assert np.all(np.diff(weights) >= 0.0)
+
+
+def test_an_anchor_weight_of_zero_holds_the_ankle_as_no_anchor_does(lean, spec):
+    planner, posture, plan = _plan_at(lean, spec, (0.16, -0.05), 0.0)
+    p = spec.planning
+    sole = plan.sole_on_kick_curve(0.0)
+    args = ("left", posture.pelvis, sole, posture.joints, planner.com_target("left"),
+            p.com_iterations, p.yaw_iterations)
+    free = planner.body.solve(*args)
+    held = planner.body.solve(*args, anchor=plan.strike_offset, anchor_weight=0.0)
+    full = planner.body.solve(*args, anchor=plan.strike_offset)
+    assert np.allclose(held.joints, free.joints, atol=1e-9)
+    assert not np.allclose(full.joints, free.joints, atol=1e-4)  # the anchor does matter here
+
+
+def _executed_raise_soles(planner, spec, posture, plan, ts):
+    """The kicking soles (S) that OmniKick commands in its Raise phase where it is at raise
+    curve parameters `ts` (left foot supporting, as after the `lean` fixture)."""
+    from behaviors.kick.omni_kick import OmniKick
+
+    kick = OmniKick(spec, planner.body, BALL_RADIUS)
+    kick.plan, kick.lean, kick.support = plan, posture, "left"
+    kick.start_joints, kick.com_target = posture.joints, planner.com_target("left")
+    kick.phase = Phase.RAISE
+    carry = spec.phases.raise_s / (spec.phases.raise_s + spec.phases.raise_hold_s)
+    soles = []
+    for t in ts:
+        executed = kick._posture(carry * inverse_time_law("smoothstep", float(t)))
+        soles.append(planner.body.reached_sole(executed.legs.right, executed.pelvis))
+    return soles
+
+
+@pytest.mark.parametrize("ahead, inward", [(0.145, 0.048), (0.14, 0.05), (0.15, 0.045)])
+def test_the_raise_is_executed_as_it_was_checked(lean, spec, ahead, inward):
+    """Where the planner checked the Raise against the ball, OmniKick must put the foot where
+    the check did: checked with the ankle on the raise curve but executed held by the
+    striking point, a route over a ball just ahead of the toes passed the check and the
+    executed foot, 10 mm nearer, clipped the ball (bench kick seed 2, #1 toward -90, mirrored
+    here for the right foot)."""
+    planner, posture, home = lean
+    ball = np.array([home[0, 3] + ahead, home[1, 3] + inward, BALL_RADIUS])
+    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(90.0),
+                        table1_for(spec, 90.0))
+    if isinstance(plan, Refusal):
+        pytest.skip(plan.reason)
+    start = plan.sole_on_raise_curve(0.0)
+    ts = np.linspace(0.0, 1.0, spec.planning.path_check_points)  # where the planner checks
+    checked = [planner._touches_ball(plan, sole, start, plan.raise_ball_margin_m)
+               for sole in _executed_raise_soles(planner, spec, posture, plan, ts)]
+    assert not any(checked), np.flatnonzero(checked)
+
+
+def test_a_carried_foot_may_fall_short_of_its_route_by_carry_miss_m_only(lean, spec):
+    """The Raise and Return may end a little short of their route (the IK's nearest pose,
+    whose clearances are checked); the kick curve and the support foot may not."""
+    planner, posture, plan = _plan_at(lean, spec, (0.16, -0.05), 0.0)
+    p = spec.planning
+    start = plan.sole_on_kick_curve(0.0)
+
+    def miss_at(dx: float) -> tuple[float, np.ndarray]:
+        sole = start.copy()
+        sole[0, 3] += dx
+        solved = planner.body.solve("left", posture.pelvis, sole, posture.joints,
+                                    planner.com_target("left"), p.com_iterations,
+                                    p.yaw_iterations)
+        return solved.legs.right.position_error_m, sole
+
+    lo, hi = 0.0, 0.3  # the forward edge of the reach, by bisection
+    for _ in range(30):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if miss_at(mid)[0] < 1e-6 else (lo, mid)
+    miss, beyond = miss_at(hi + 0.005)
+    assert 0.002 < miss < p.carry_miss_m
+    check = dict(on_kick_curve=False, miss_m=p.carry_miss_m)
+    reach = "out of the leg's reach"
+    problem, _, _ = planner._check_poses(plan, [beyond], posture.pelvis, posture.joints, **check)
+    assert problem is None or reach not in problem
+    problem, _, _ = planner._check_poses(plan, [beyond], posture.pelvis, posture.joints,
+                                         on_kick_curve=False)
+    assert problem is not None and reach in problem
+
+
+CYCLE_S = 0.02  # the agent's cycle (configs/sim.yaml)
+
+
+def _hip_yaw_pitch_steps(planner, spec, posture, plan, phase, windowed: bool) -> np.ndarray:
+    """HipYawPitch's change (rad) from cycle to cycle of `phase` as OmniKick commands it."""
+    from behaviors.kick.omni_kick import HIP_YAW_PITCH, OmniKick
+
+    kick = OmniKick(spec, planner.body, BALL_RADIUS)
+    kick.plan, kick.lean, kick.support = plan, posture, "left"
+    kick.start_joints, kick.com_target = posture.joints, planner.com_target("left")
+    kick.phase = phase
+    if not windowed:
+        kick._hip_yaw_pitch_window = lambda: None
+    cycles = int(round(kick._duration(phase) / CYCLE_S))
+    angles = []
+    for k in range(cycles + 1):
+        kick._time_s = k * CYCLE_S
+        angles.append(kick._posture(k / cycles).joints[HIP_YAW_PITCH])
+    return np.abs(np.diff(angles))
+
+
+def test_the_executed_hip_yaw_pitch_turns_no_faster_than_its_motor(lean, spec):
+    """Two HipYawPitch values can orient the sole about as well; solved afresh every cycle,
+    the Return's posture jumped between them (16 deg in one cycle in bench kick, and the robot
+    fell). Each posture now keeps HipYawPitch within what the motor turns in a cycle."""
+    planner, posture, home = lean
+    ball = np.array([home[0, 3] + 0.15, home[1, 3] - 0.02, BALL_RADIUS])  # from the kicking sole
+    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(30.0),
+                        table1_for(spec, 30.0))
+    assert not isinstance(plan, Refusal), plan
+    turn = planner.body.model.max_velocity[JOINT_INDEX["LHipYawPitch"]] * CYCLE_S
+    free = _hip_yaw_pitch_steps(planner, spec, posture, plan, Phase.RETURN, windowed=False)
+    assert free.max() > turn  # here the unconstrained posture does turn too fast
+    kept = _hip_yaw_pitch_steps(planner, spec, posture, plan, Phase.RETURN, windowed=True)
+    assert kept.max() <= turn + 1e-9

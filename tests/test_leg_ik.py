@@ -328,6 +328,31 @@ def test_position_first_uses_the_hip_yaw_pitch(ik):
     assert solution.position_error_m < 1e-9 and abs(solution.angles[0]) > 0.01
 
 
+def test_a_yaw_window_keeps_hip_yaw_pitch_within_it(ik):
+    """Far forward and flat (the best HipYawPitch is not 0): within a window around 0 that can
+    still reach the position, the answer stays in it, the position exact; where the position
+    cannot be reached within it, the answer sits at the window's edge nearer to reaching it,
+    not at the far solution."""
+    target = pose12_from_xyz_rpy(0.18, 0.05, -0.05)
+    free = ik.solve(LEFT, target, "position-first")
+    best = free.angles[0]
+    window = (best - 0.3, best - 0.2) if best > 0 else (best + 0.2, best + 0.3)
+    kept = ik.solve(LEFT, target, "position-first", yaw_window=window)
+    assert window[0] - 1e-12 <= kept.angles[0] <= window[1] + 1e-12
+    if kept.position_error_m < 1e-9:
+        assert kept.orientation_error_rad >= free.orientation_error_rad - 1e-9
+    around_zero = (-0.005, 0.005)  # 0 cannot reach the position (the test above)
+    edge = ik.solve(LEFT, target, "position-first", yaw_window=around_zero)
+    assert edge.angles[0] == pytest.approx(around_zero[1] if best > 0 else around_zero[0])
+    assert 0.0 < edge.position_error_m < ik.solve_fixed_hip_yaw_pitch(LEFT, target, 0.0
+                                                                     ).position_error_m + 1e-12
+    assert ik.solve(LEFT, target, "position-first", yaw_window=None).angles == free.angles
+    with pytest.raises(ValueError):
+        ik.solve(LEFT, target, "full", yaw_window=around_zero)
+    with pytest.raises(ValueError):
+        ik.solve(LEFT, target, "position-first", yaw_window=(0.1, -0.1))
+
+
 def test_limits_respected_and_residuals_honest_for_random_targets(ik):
     """Random targets, most unreachable: angles within limits, finite, residuals = FK truth."""
     rng = np.random.default_rng(11)

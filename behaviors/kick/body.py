@@ -124,14 +124,21 @@ class KickBody:
     def solve(self, support: str, pelvis: np.ndarray, kick_sole: np.ndarray,
               base_joints: np.ndarray, com_target: np.ndarray | None, com_iterations: int = 3,
               yaw_iterations: int = 3, anchor: np.ndarray | None = None,
-              give_up_miss_m: float | None = None) -> Posture:
+              give_up_miss_m: float | None = None, anchor_weight: float = 1.0,
+              yaw_window: tuple[float, float] | None = None) -> Posture:
         """Joint angles for the kicking sole at `kick_sole` (in S) with the pelvis near `pelvis`
         (in S; its yaw and, when `com_target` is given, its x, y are adjusted as the module
         docstring says). Arms and head keep `base_joints`.
 
         With `anchor` (a point of the kicking sole frame, m) it is that point, not the sole's
         origin, that is put where `kick_sole` puts it: if the IK must tilt the sole, the sole
-        is shifted so that the anchor (the striking point) still follows its path.
+        is shifted so that the anchor (the striking point) still follows its path. With
+        `anchor_weight` w in [0, 1] the point held is w of the way from the ankle (w = 0: the
+        ankle on its target, as without an anchor) to `anchor`.
+
+        With `yaw_window` (rad) the shared HipYawPitch is kept within it where it can be
+        (:meth:`LegIK.solve`): an executed motion passes the last posture's value and the
+        turn its motor can make in a cycle.
 
         With `give_up_miss_m`, a kicking ankle that misses its target by more than that (m)
         after an iteration ends the iterations: the pelvis moves by millimetres from one to
@@ -140,11 +147,14 @@ class KickBody:
         pelvis = pelvis.copy()
         support_ankle = self.sole_to_ankle()
         kick_ankle = kick_sole @ self.sole_to_ankle()
+        if anchor is not None and anchor_weight != 1.0:
+            ankle_point = self.sole_to_ankle()[:3, 3]  # the ankle in the sole frame
+            anchor = ankle_point + anchor_weight * (np.asarray(anchor, float) - ankle_point)
         anchor_target = None if anchor is None else (kick_sole @ np.append(anchor, 1.0))[:3]
         joints = base_joints.copy()
         iterations = max(com_iterations if com_target is not None else 1, yaw_iterations)
         for k in range(iterations):
-            legs = self._solve_legs(support, pelvis, support_ankle, kick_ankle)
+            legs = self._solve_legs(support, pelvis, support_ankle, kick_ankle, yaw_window)
             for side in (support, kick):
                 joints[leg_indices(side)] = getattr(legs, side).angles
             residual = getattr(legs, support).yaw_error_rad
@@ -181,12 +191,13 @@ class KickBody:
         return anchor_target - (reached @ np.append(anchor, 1.0))[:3]
 
     def _solve_legs(self, support: str, pelvis: np.ndarray, support_ankle: np.ndarray,
-                    kick_ankle: np.ndarray) -> LegsSolution:
+                    kick_ankle: np.ndarray, yaw_window: tuple[float, float] | None = None
+                    ) -> LegsSolution:
         inverse = np.linalg.inv(pelvis)
         targets = {support: pose12_from(inverse @ support_ankle),
                    other(support): pose12_from(inverse @ kick_ankle)}
         return self.ik.solve_legs(targets["left"], targets["right"], priority=other(support),
-                                  mode="position-first")
+                                  mode="position-first", yaw_window=yaw_window)
 
     def reached_sole(self, solution, pelvis: np.ndarray) -> np.ndarray:
         """The sole pose (4x4, S) that a leg solution reaches with the pelvis at `pelvis`."""

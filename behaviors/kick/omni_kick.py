@@ -21,7 +21,7 @@ from behaviors.base import Behavior
 from behaviors.kick.body import KickBody, Posture, blend_poses, other, rot_z, transform, yaw_of
 from behaviors.kick.phases import (SINGLE_SUPPORT, Phase, inverse_time_law, next_phase,
                                    time_law)
-from behaviors.kick.planner import KickPlan, KickPlanner, Refusal
+from behaviors.kick.planner import KickPlan, KickPlanner, Refusal, raise_anchor_weight
 from behaviors.kick.power import table1_for
 from behaviors.motion.bezier import BezierCurve, CompositePath
 from behaviors.motion.stability import StabilityController, StabilityLimits, ankle_strategy
@@ -39,6 +39,9 @@ def stability_limits(spec: KickSpec) -> StabilityLimits:
     return StabilityLimits(s.required_margin_m, s.release_margin_m, math.radians(s.arm_step_deg),
                            math.radians(s.arm_max_deg), math.radians(s.tilt_step_deg),
                            math.radians(s.tilt_max_deg), s.release_fraction)
+
+
+HIP_YAW_PITCH = JOINT_INDEX["LHipYawPitch"]  # the one motor both legs' HipYawPitch share
 
 
 @dataclass
@@ -68,6 +71,8 @@ class OmniKick(Behavior):
         self.phase = Phase.DONE
         self.plan: KickPlan | None = None
         self._touchdown: tuple[float, float] | None = None
+        self._time_s = 0.0
+        self._last_hip_yaw_pitch: tuple[float, float] | None = None  # (time s, angle rad)
 
     # --- the computational part -----------------------------------------------------------
 
@@ -87,6 +92,7 @@ class OmniKick(Behavior):
         self._time_s = self._phase_start = world.time_s
         self.phase = Phase.LEAN  # for the timing of the first plan
         self._last_pelvis = None
+        self._last_hip_yaw_pitch = None
         self._unraise_com = None
         self._touchdown = None  # (UnRaise fraction, foot progress) when the foot met the ground
         refusal = self._ball_refusal(world)
@@ -220,21 +226,40 @@ class OmniKick(Behavior):
         return self._stabilised(posture, world)
 
     def _posture(self, s: float) -> Posture:
-        """The planned posture at fraction s of the current phase."""
+        """The planned posture at fraction s of the current phase, its HipYawPitch within
+        what the motor can turn since the last one (:meth:`_hip_yaw_pitch_window`)."""
+        posture = self._phase_posture(s, self._hip_yaw_pitch_window())
+        self._last_hip_yaw_pitch = (self._time_s, float(posture.joints[HIP_YAW_PITCH]))
+        return posture
+
+    def _hip_yaw_pitch_window(self) -> tuple[float, float] | None:
+        """HipYawPitch values (rad) the motor can reach from the last posture's by now. Two
+        values can turn the sole about as well where the leg works at a joint limit, and the
+        posture solved each cycle jumped between them (16 deg in one cycle and back four
+        cycles later, in Return: bench kick seed 0, #2 toward -45, which then fell)."""
+        if self._last_hip_yaw_pitch is None:
+            return None
+        since, angle = self._last_hip_yaw_pitch
+        turn = self.body.model.max_velocity[HIP_YAW_PITCH] * max(self._time_s - since, 0.0)
+        return angle - turn, angle + turn
+
+    def _phase_posture(self, s: float, window: tuple[float, float] | None) -> Posture:
         p, plan = self.spec.planning, self.plan
         u = minimum_jerk(s)
         if self.phase == Phase.LEAN:
             pelvis = blend_poses(self.pelvis_start, self.lean.pelvis, u)
             target = self.com_start + u * (self.com_target - self.com_start)
             return self.body.solve(self.support, pelvis, self.home, self.start_joints, target,
-                                   p.com_iterations, p.yaw_iterations)
+                                   p.com_iterations, p.yaw_iterations, yaw_window=window)
         if self.phase == Phase.RAISE:  # along the carry, then held at the curve start
             carried = min(1.0, s * self._duration(Phase.RAISE) / self.spec.phases.raise_s)
-            # anchored on the striking point, as in the Kick phase: where the IK must tilt the
-            # sole at the curve start, the Kick phase would otherwise begin with a jump of the
-            # striking point (the toes 12 mm low for the forward kick)
-            sole = plan.sole_on_raise_curve(time_law("smoothstep", carried))
-            anchor = plan.strike_offset
+            # anchored on the striking point by the end of the carry, as in the Kick phase:
+            # where the IK must tilt the sole at the curve start, the Kick phase would otherwise
+            # begin with a jump of the striking point (the toes 12 mm low for the forward
+            # kick); eased in as the planner checked it (raise_anchor_weight)
+            t = time_law("smoothstep", carried)
+            sole, anchor = plan.sole_on_raise_curve(t), plan.strike_offset
+            anchor_weight = raise_anchor_weight(t, p.raise_anchor_from)
             # Solved from a start that depends on s only: from the last cycle's pelvis, the
             # held pose at the curve start flipped HipYawPitch by 17 to 108 deg every cycle
             # (two solutions, each one's pelvis leading to the other; bench kick, #1 at +45).
@@ -242,10 +267,10 @@ class OmniKick(Behavior):
         elif self.phase == Phase.KICK:
             t = plan.kick_parameter(s)
             previous = plan.kick_warm_start(t)
-            sole, anchor = plan.sole_on_kick_curve(t), plan.strike_offset
+            sole, anchor, anchor_weight = plan.sole_on_kick_curve(t), plan.strike_offset, 1.0
         elif self.phase == Phase.RETURN:
             u = time_law("smoothstep", s)
-            sole, anchor = plan.sole_on_return_curve(u), None
+            sole, anchor, anchor_weight = plan.sole_on_return_curve(u), None, 1.0
             previous = blend_poses(plan.kick_warm_start(1.0), self.lean.pelvis, u)  # as in Raise
         else:  # UnRaise: foot down, then the CoM back between the feet
             foot_down, com_back = self._unraise_progress(s)
@@ -255,10 +280,10 @@ class OmniKick(Behavior):
             pelvis = blend_poses(last, self.pelvis_start, com_back)
             target = self._unraise_com + com_back * (self.com_start - self._unraise_com)
             return self.body.solve(self.support, pelvis, sole, self.start_joints, target,
-                                   p.com_iterations, p.yaw_iterations)
+                                   p.com_iterations, p.yaw_iterations, yaw_window=window)
         posture = self.body.solve(self.support, previous, sole, self.start_joints,
                                   self.com_target, p.com_iterations, p.yaw_iterations,
-                                  anchor=anchor)
+                                  anchor=anchor, anchor_weight=anchor_weight, yaw_window=window)
         self._last_pelvis = posture.pelvis
         return posture
 

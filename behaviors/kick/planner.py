@@ -20,6 +20,7 @@ import numpy as np
 from behaviors.kick.body import KickBody, blend_poses, other, rot_z, transform
 from behaviors.kick.phases import time_law
 from behaviors.motion.bezier import DEGREES, BezierCurve, CompositePath
+from behaviors.motion.leg_ik import POSITION_TOLERANCE_M
 from behaviors.motion.stability import convex_hull, polygon_margin
 from configs.kick_schema import KickSpec, Table1
 
@@ -76,6 +77,7 @@ class KickPlan:
     # slowed where the joints' speed limits bind (KickPlanner._fit_to_joint_speeds).
     kick_timing: KickTiming
     check_margin_m: float = 0.0
+    raise_ball_margin_m: float = 0.0  # kept beside the ball on the way to the curve's start
     notes: list[str] = field(default_factory=list)
     # The pelvis (S) of the checked postures along the kick curve, at curve parameters
     # kick_check_ts: each Kick posture is solved from their interpolation (kick_warm_start).
@@ -157,6 +159,16 @@ def turning(t: float) -> float:
     fifth (the foot near the ground), smooth in between."""
     s = min(max((t - 0.2) / 0.6, 0.0), 1.0)
     return s * s * (3.0 - 2.0 * s)
+
+
+def raise_anchor_weight(t: float, start: float) -> float:
+    """How much of the way from the ankle to the striking point the kicking sole is anchored
+    at parameter t of the raise curve (0: the ankle, as in Return; 1: the striking point, as
+    on the kick curve): none up to `start`, then eased in to all of it at the curve's start.
+    The Raise is checked and executed with the same weights."""
+    if t <= start:
+        return 0.0
+    return time_law("smoothstep", min(1.0, (t - start) / max(1.0 - start, 1e-9)))
 
 
 def swing_rotation(direction: float, angle: float) -> np.ndarray:
@@ -245,6 +257,9 @@ class KickPlanner:
         # The contact pose does not depend on the curve's length: a face and striking point
         # that cannot meet the ball there are dropped at once, not checked at every scale.
         contact_problems: dict[tuple[float, float], str | None] = {}
+        # A plan whose foot passes the ball with only foot_clearance_m is kept while the other
+        # faces, striking points and lengths are tried for ball_margin_m.
+        near_ball: KickPlan | None = None
         for scale in self.spec.planning.run_scales:
             scaled = self._shortened(table1, scale)
             for fo in candidates:
@@ -259,9 +274,13 @@ class KickPlanner:
                     if problem is None:
                         if scale != 1.0:
                             plan.notes.append(f"curve shortened to {scale:.0%} to fit the workspace")
-                        return plan
+                        if plan.raise_ball_margin_m >= self.spec.planning.ball_margin_m:
+                            return plan
+                        near_ball = near_ball or plan
                     if scale == self.spec.planning.run_scales[0] and shift == shifts[0]:
                         reasons.append(f"footOrientation {math.degrees(fo):.0f} deg: {problem}")
+        if near_ball is not None:
+            return near_ball
         if table1.foot_orientation_deg == "auto" and len(candidates) < len(
                 self.spec.planning.candidate_orientations_deg):
             reasons.append(f"the inner side strikes only kicks "
@@ -492,13 +511,18 @@ class KickPlanner:
                                                 forward):
                     setattr(plan, f"{name}_curve", route)
                     poses = [getattr(plan, f"sole_on_{name}_curve")(t) for t in ts]
-                    problem, _, clearance = self._check_poses(plan, poses, pelvis, joints,
-                                                              on_kick_curve=False,
-                                                              ball_margin_m=margin)
+                    weights = ([raise_anchor_weight(t, p.raise_anchor_from) for t in ts]
+                               if forward else None)
+                    problem, _, clearance = self._check_poses(
+                        plan, poses, pelvis, joints, on_kick_curve=False, ball_margin_m=margin,
+                        anchor=plan.strike_offset if forward else None, anchor_weights=weights,
+                        miss_m=p.carry_miss_m)
                     if problem is None:
                         break
                 if problem is None:
                     worst = min(worst, clearance)
+                    if forward:
+                        plan.raise_ball_margin_m = float(margin)
                     break
             if problem is not None:
                 return f"{name}: {problem}"
@@ -507,14 +531,17 @@ class KickPlanner:
 
     def _check_poses(self, plan: KickPlan, poses: list[np.ndarray], pelvis: np.ndarray,
                      joints: np.ndarray, on_kick_curve: bool, ball_margin_m: float | None = None,
-                     max_tilts_deg: np.ndarray | None = None, anchor: np.ndarray | None = None
+                     max_tilts_deg: np.ndarray | None = None, anchor: np.ndarray | None = None,
+                     anchor_weights: list[float] | None = None, miss_m: float = 0.0
                      ) -> tuple[str | None, np.ndarray, float]:
         """(problem or None, the last pelvis, the least clearance) for kicking sole poses: each
         must be reachable with the sole tilted at most its limit (`max_tilts_deg`, one per
         pose; by default the carry limit), clear of the support foot and, with
         `ball_margin_m`, of the ball (:meth:`_touches_ball`). On the kick curve
         the postures' pelvises are kept in the plan and the striking point is the IK's anchor
-        (as it is with `anchor`)."""
+        (as it is with `anchor`, each pose weighted by `anchor_weights`: see
+        :meth:`KickBody.solve`). The kicking foot may fall short of a pose by up to `miss_m`
+        (the support foot may not): the clearances are those of the sole it reaches."""
         p = self.spec.planning
         target = self.com_target(plan.support)
         if max_tilts_deg is None:
@@ -525,12 +552,16 @@ class KickPlanner:
             posture = self.body.solve(plan.support, current, sole, joints, target,
                                       p.com_iterations, p.yaw_iterations,
                                       anchor=plan.strike_offset if on_kick_curve else anchor,
-                                      give_up_miss_m=p.give_up_miss_m)
+                                      give_up_miss_m=p.give_up_miss_m,
+                                      anchor_weight=1.0 if anchor_weights is None
+                                      else anchor_weights[k])
             current = posture.pelvis
             if on_kick_curve:
                 plan.kick_pelvises.append(current)
             kick_solution = getattr(posture.legs, plan.kick)
-            if not posture.reachable:
+            support_solution = getattr(posture.legs, plan.support)
+            if (not support_solution.position_reachable
+                    or kick_solution.position_error_m > max(miss_m, POSITION_TOLERANCE_M)):
                 return f"point {k} is out of the leg's reach", current, worst
             if kick_solution.tilt_error_rad > max_tilt:
                 return (f"point {k} needs the sole tilted by "

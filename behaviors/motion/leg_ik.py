@@ -532,19 +532,29 @@ class LegIK:
             raise ValueError(f"a leg has 6 joint angles, got {len(angles)}")
         return _forward(self._geometry(leg), angles)
 
-    def solve(self, leg: str, target: Sequence[float], mode: str = "full") -> LegSolution:
+    def solve(self, leg: str, target: Sequence[float], mode: str = "full",
+              yaw_window: tuple[float, float] | None = None) -> LegSolution:
         """Six joint angles (rad) putting the `leg`'s ankle frame at `target` (pose12, pelvis
-        frame); the nearest solution within limits when it is unreachable (see module doc)."""
+        frame); the nearest solution within limits when it is unreachable (see module doc).
+
+        `yaw_window` (position-first only; rad, lo <= hi): HipYawPitch is kept within it
+        where the position can be reached so, e.g. within what its motor can turn in one
+        cycle from the last posture: two HipYawPitch values can orient the sole about equally
+        well, and a motion solved pose by pose must not jump between them."""
         g = self.geometry.get(leg) or self._geometry(leg)
         t = _checked_pose12(target)
         if mode != "full" and mode != "position-first":
             raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
+        if yaw_window is not None and (mode != "position-first" or not yaw_window[0] <= yaw_window[1]):
+            raise ValueError(f"yaw_window needs position-first mode and lo <= hi, got {yaw_window!r}")
         q = _analytic_within_limits(g, t)
-        if q is not None:
+        if q is not None and (yaw_window is None or yaw_window[0] <= q[0] <= yaw_window[1]):
             solution = _solution(g, t, q)
             if solution.reachable:
                 return solution
-        return _nearest_pose(g, t) if mode == "full" else _position_first(g, t, self.twist_weight)
+        if mode == "full":
+            return _nearest_pose(g, t)
+        return _position_first(g, t, self.twist_weight, yaw_window)
 
     def solve_fixed_hip_yaw_pitch(self, leg: str, target: Sequence[float],
                                   hip_yaw_pitch: float) -> LegSolution:
@@ -558,14 +568,16 @@ class LegIK:
         return _fixed_yaw_solution(g, t, yaw)
 
     def solve_legs(self, left_target: Sequence[float], right_target: Sequence[float],
-                   priority: str = LEFT, mode: str = "full") -> LegsSolution:
-        """Both legs with the shared HipYawPitch motor: the `priority` leg is solved fully, the
-        other with HipYawPitch fixed to the priority leg's value."""
+                   priority: str = LEFT, mode: str = "full",
+                   yaw_window: tuple[float, float] | None = None) -> LegsSolution:
+        """Both legs with the shared HipYawPitch motor: the `priority` leg is solved fully
+        (within `yaw_window`, see :meth:`solve`), the other with HipYawPitch fixed to the
+        priority leg's value."""
         targets = {LEFT: left_target, RIGHT: right_target}
         if priority not in LEGS:
             raise ValueError(f"priority must be 'left' or 'right', got {priority!r}")
         other = RIGHT if priority == LEFT else LEFT
-        first = self.solve(priority, targets[priority], mode)
+        first = self.solve(priority, targets[priority], mode, yaw_window)
         second = self.solve_fixed_hip_yaw_pitch(other, targets[other], first.angles[0])
         left, right = (first, second) if priority == LEFT else (second, first)
         return LegsSolution(left, right, priority, first.angles[0])
@@ -759,6 +771,7 @@ def _bounded_step(q, grad, hess, free, damping, lower, upper):
 
 
 YAW_GRID_POINTS = 25  # position-first: HipYawPitch values tried before the golden section
+YAW_WINDOW_GRID_POINTS = 5  # ... within a yaw window (a cycle's turn: a few degrees)
 # ... which then narrows the bracket of two grid spacings (0.16 rad) to 1e-5 rad
 GOLDEN_SECTION_ITERATIONS = 20
 FAR_COST = 1e-4  # m^2: full-mode cost above which the grid seeds are tried as well
@@ -1048,16 +1061,32 @@ def _golden_section(f, lo: float, hi: float, iterations: int = GOLDEN_SECTION_IT
     return (x1, f1) if f1 <= f2 else (x2, f2)
 
 
-def _position_first(g: LegGeometry, t: Sequence[float], twist_weight: float = 1.0) -> LegSolution:
+def _position_first(g: LegGeometry, t: Sequence[float], twist_weight: float = 1.0,
+                    yaw_window: tuple[float, float] | None = None) -> LegSolution:
     """Position-first mode: the exact position when it is reachable, HipYawPitch searched for
-    the best orientation; else the nearest position, and among the hip angles that reach it the
-    one with the best orientation; the ankle joints always give the best orientation they can."""
+    the best orientation (within `yaw_window` if given and the position is reachable there);
+    else the nearest position, and among the hip angles that reach it the one with the best
+    orientation; the ankle joints always give the best orientation they can."""
     work = _safe_target(g, t)
-    yaws = np.linspace(g.lower[0], g.upper[0], YAW_GRID_POINTS).tolist()
+    lo, hi = g.lower[0], g.upper[0]
+    points = YAW_GRID_POINTS
+    if yaw_window is not None:
+        lo = min(max(yaw_window[0], g.lower[0]), g.upper[0])
+        hi = max(min(yaw_window[1], g.upper[0]), lo)
+        points = YAW_WINDOW_GRID_POINTS
+    yaws = np.linspace(lo, hi, points).tolist()
     analytic_yaw = _analytic(g, work, 1.0)[0]
-    if g.lower[0] <= analytic_yaw <= g.upper[0]:
+    if lo <= analytic_yaw <= hi:
         yaws.append(analytic_yaw)
-    _, q = _best_exact_position_yaw(g, work, yaws, yaws[1] - yaws[0], twist_weight)
+    _, q = _best_exact_position_yaw(g, work, yaws, max(yaws[1] - yaws[0], 1e-9), twist_weight,
+                                    (lo, hi))
+    if q is None and yaw_window is not None:
+        # Not reachable exactly within the window: the nearest position at its edges. The
+        # next window then moves on by a cycle's turn, so that HipYawPitch moves toward a
+        # solution out of the window at its motor's speed instead of jumping there.
+        edges = [_fixed_yaw_solution(g, work, yaw) for yaw in (lo, hi)]
+        best = min(edges, key=lambda e: (round(e.position_error_m, 9), e.orientation_error_rad))
+        return _solution(g, t, best.angles)
     if q is None:
         start = _clipped(g, _analytic(g, work, 1.0))
         nearest = _clipped(g, _nearest_position_angles(g, work, start))
@@ -1073,10 +1102,11 @@ def _position_first(g: LegGeometry, t: Sequence[float], twist_weight: float = 1.
 
 
 def _best_exact_position_yaw(g: LegGeometry, t, yaws: Sequence[float], spacing: float,
-                             twist_weight: float = 1.0):
+                             twist_weight: float = 1.0, bounds: tuple[float, float] | None = None):
     """(orientation error, angles) of the best exact-position solution over the HipYawPitch
-    values `yaws`, refined by golden section within `spacing` of the best; (inf, None) if none
-    of them reaches t's position within limits."""
+    values `yaws`, refined by golden section within `spacing` of the best (and within
+    `bounds`, by default the joint's limits); (inf, None) if none of them reaches t's
+    position within limits."""
     best_yaw, best = None, (math.inf, None)
     for yaw in yaws:
         candidate = _orientation_error_for_yaw(g, t, yaw, twist_weight=twist_weight)
@@ -1084,7 +1114,8 @@ def _best_exact_position_yaw(g: LegGeometry, t, yaws: Sequence[float], spacing: 
             best_yaw, best = yaw, candidate
     if best_yaw is None:
         return best
-    lo, hi = max(g.lower[0], best_yaw - spacing), min(g.upper[0], best_yaw + spacing)
+    lower, upper = bounds if bounds is not None else (g.lower[0], g.upper[0])
+    lo, hi = max(lower, best_yaw - spacing), min(upper, best_yaw + spacing)
     # Within the bracket the ankle ascent from its first start is enough to compare yaws (two
     # thirds of the cost); the yaw found is then solved with all three starts.
     yaw, _ = _golden_section(
