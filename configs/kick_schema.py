@@ -126,7 +126,7 @@ class PlanningSpec(Strict):
                                                    "carried to the kick curve's start")
     carry_miss_m: float = Field(ge=0, description="how far the carried foot may fall short of "
                                 "its raise or return route (m)")
-    raise_anchor_from: float = Field(ge=0, le=1, description="raise curve parameter from which "
+    raise_anchor_from: float = Field(ge=0, lt=1, description="raise curve parameter from which "
                                      "the striking point is eased in as the IK's anchor")
     max_reach_m: float = Field(gt=0, description="balls farther from the support sole are refused")
     foot_clearance_m: float = Field(ge=0, description="between the feet, seen from above")
@@ -137,6 +137,15 @@ class PlanningSpec(Strict):
     com_iterations: int = Field(ge=1)
     yaw_iterations: int = Field(ge=1)
     give_up_miss_m: float = Field(gt=0, description="a checked pose missed by more (m) after any solver pass is out of reach")
+
+    @model_validator(mode="after")
+    def _carry_miss_below_give_up(self) -> "PlanningSpec":
+        # a pose missed by more than give_up_miss_m is solved no further: its pelvis and CoM
+        # would be unconverged, so a carried foot's allowed miss must stay below it
+        if self.carry_miss_m >= self.give_up_miss_m:
+            raise ValueError(f"carry_miss_m ({self.carry_miss_m}) must be less than "
+                             f"give_up_miss_m ({self.give_up_miss_m})")
+        return self
 
 
 class FootBlock(Strict):

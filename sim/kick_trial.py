@@ -210,6 +210,7 @@ def _omni_outcome(kick, decision: KickOnce) -> dict:
             "reason": kick.log.refused or kick.log.aborted,
             "foot_orientation_deg": None if plan is None else round(math.degrees(plan.foot_orientation)),
             "replans": kick.log.replans,
+            "hip_yaw_pitch_held_cycles": kick.log.hip_yaw_pitch_held,
             "min_stability_margin_m": (round(min(m for _, m in kick.log.margins), 4)
                                        if kick.log.margins else None),
             "reposition": reposition_summary(decision)}

@@ -83,3 +83,15 @@ def test_a_soft_ball_contact_needs_both_its_stiffness_and_damping(tmp_path):
     (tmp_path / "sim.yaml").write_text(text)
     with pytest.raises(ConfigError, match=r"sim\.yaml: key 'ball'.*expected both"):
         load(SimSpec, tmp_path / "sim.yaml")
+
+
+def test_a_carried_foots_allowed_miss_must_stay_below_the_give_up_miss(tmp_path):
+    text = (CONFIG_DIR / "kick.yaml").read_text()
+    assert "  carry_miss_m: 0.015\n" in text
+    bad = text.replace("  carry_miss_m: 0.015\n", "  carry_miss_m: 0.05\n")
+    with pytest.raises(ConfigError, match=r"bad\.yaml.*planning.*carry_miss_m \(0\.05\) must be less "
+                                          r"than give_up_miss_m"):
+        load(KickSpec, _write(tmp_path, bad))
+    late = text.replace("  raise_anchor_from: 0.6\n", "  raise_anchor_from: 1.0\n")
+    with pytest.raises(ConfigError, match=r"planning\.raise_anchor_from"):
+        load(KickSpec, _write(tmp_path, late))

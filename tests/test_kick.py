@@ -510,8 +510,9 @@ def test_the_aim_offset_aims_the_kick_less_far_toward_the_support_foot(spec, bod
 def test_raise_and_return_postures_do_not_depend_on_the_last_cycles_pelvis(lean, spec, body,
                                                                           phase_name):
     """Solved from the last cycle's pelvis, the held pose at the curve start flipped between
-    two solutions every cycle (HipYawPitch by 17 deg); each posture now depends on its phase
-    fraction only."""
+    two solutions every cycle (HipYawPitch by 17 deg); the pelvis each posture is solved
+    from now depends on its phase fraction only (HipYawPitch's window on the last cycle's
+    value is tested apart)."""
     from behaviors.kick.omni_kick import OmniKick
 
     planner, posture, plan = _plan_at(lean, spec, (0.15, -0.06), 0.0)
@@ -690,24 +691,26 @@ def _executed_raise_soles(planner, spec, posture, plan, ts):
     carry = spec.phases.raise_s / (spec.phases.raise_s + spec.phases.raise_hold_s)
     soles = []
     for t in ts:
+        kick._last_hip_yaw_pitch = None  # each point as the planner checks it, on its own
         executed = kick._posture(carry * inverse_time_law("smoothstep", float(t)))
         soles.append(planner.body.reached_sole(executed.legs.right, executed.pelvis))
     return soles
 
 
-@pytest.mark.parametrize("ahead, inward", [(0.145, 0.048), (0.14, 0.05), (0.15, 0.045)])
-def test_the_raise_is_executed_as_it_was_checked(lean, spec, ahead, inward):
+@pytest.mark.parametrize("ahead, inward, direction_deg",
+                         [(0.14, 0.04, 60.0), (0.14, 0.05, 60.0), (0.15, 0.04, 90.0)])
+def test_the_raise_is_executed_as_it_was_checked(lean, spec, ahead, inward, direction_deg):
     """Where the planner checked the Raise against the ball, OmniKick must put the foot where
     the check did: checked with the ankle on the raise curve but executed held by the
     striking point, a route over a ball just ahead of the toes passed the check and the
-    executed foot, 10 mm nearer, clipped the ball (bench kick seed 2, #1 toward -90, mirrored
-    here for the right foot)."""
+    executed foot, 10 mm nearer, clipped the ball (bench kick seed 2, #1 toward -90; balls just
+    ahead of the toes here, for the right foot). Executed held by the striking point all the
+    way, each of these comes nearer the ball than checked at 1 to 6 of the check points."""
     planner, posture, home = lean
     ball = np.array([home[0, 3] + ahead, home[1, 3] + inward, BALL_RADIUS])
-    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(90.0),
-                        table1_for(spec, 90.0))
-    if isinstance(plan, Refusal):
-        pytest.skip(plan.reason)
+    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball,
+                        math.radians(direction_deg), table1_for(spec, direction_deg))
+    assert not isinstance(plan, Refusal), plan
     start = plan.sole_on_raise_curve(0.0)
     ts = np.linspace(0.0, 1.0, spec.planning.path_check_points)  # where the planner checks
     checked = [planner._touches_ball(plan, sole, start, plan.raise_ball_margin_m)

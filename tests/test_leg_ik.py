@@ -346,7 +346,6 @@ def test_a_yaw_window_keeps_hip_yaw_pitch_within_it(ik):
     assert edge.angles[0] == pytest.approx(around_zero[1] if best > 0 else around_zero[0])
     assert 0.0 < edge.position_error_m < ik.solve_fixed_hip_yaw_pitch(LEFT, target, 0.0
                                                                      ).position_error_m + 1e-12
-    assert ik.solve(LEFT, target, "position-first", yaw_window=None).angles == free.angles
     with pytest.raises(ValueError):
         ik.solve(LEFT, target, "full", yaw_window=around_zero)
     with pytest.raises(ValueError):

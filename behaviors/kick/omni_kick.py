@@ -56,6 +56,8 @@ class KickLog:
     planned_strike: list[tuple[float, np.ndarray]] = field(default_factory=list)  # (t, S frame)
     plan: KickPlan | None = None
     touchdown_s: float | None = None  # when the foot met the ground early in UnRaise
+    # cycles whose posture had HipYawPitch held at what its motor can turn in a cycle
+    hip_yaw_pitch_held: int = 0
 
 
 class OmniKick(Behavior):
@@ -92,7 +94,7 @@ class OmniKick(Behavior):
         self._time_s = self._phase_start = world.time_s
         self.phase = Phase.LEAN  # for the timing of the first plan
         self._last_pelvis = None
-        self._last_hip_yaw_pitch = None
+        self._last_hip_yaw_pitch = (world.time_s, float(world.joint_angles[HIP_YAW_PITCH]))
         self._unraise_com = None
         self._touchdown = None  # (UnRaise fraction, foot progress) when the foot met the ground
         refusal = self._ball_refusal(world)
@@ -228,8 +230,13 @@ class OmniKick(Behavior):
     def _posture(self, s: float) -> Posture:
         """The planned posture at fraction s of the current phase, its HipYawPitch within
         what the motor can turn since the last one (:meth:`_hip_yaw_pitch_window`)."""
-        posture = self._phase_posture(s, self._hip_yaw_pitch_window())
-        self._last_hip_yaw_pitch = (self._time_s, float(posture.joints[HIP_YAW_PITCH]))
+        window = self._hip_yaw_pitch_window()
+        posture = self._phase_posture(s, window)
+        angle = float(posture.joints[HIP_YAW_PITCH])
+        if window is not None and window[0] < window[1] and min(
+                abs(angle - window[0]), abs(angle - window[1])) < 1e-9:
+            self.log.hip_yaw_pitch_held += 1
+        self._last_hip_yaw_pitch = (self._time_s, angle)
         return posture
 
     def _hip_yaw_pitch_window(self) -> tuple[float, float] | None:
@@ -260,9 +267,10 @@ class OmniKick(Behavior):
             t = time_law("smoothstep", carried)
             sole, anchor = plan.sole_on_raise_curve(t), plan.strike_offset
             anchor_weight = raise_anchor_weight(t, p.raise_anchor_from)
-            # Solved from a start that depends on s only: from the last cycle's pelvis, the
-            # held pose at the curve start flipped HipYawPitch by 17 to 108 deg every cycle
-            # (two solutions, each one's pelvis leading to the other; bench kick, #1 at +45).
+            # Solved from a pelvis that depends on s only (and HipYawPitch kept within a
+            # cycle's turn of the last): from the last cycle's pelvis, the held pose at the
+            # curve start flipped HipYawPitch by 17 to 108 deg every cycle (two solutions,
+            # each one's pelvis leading to the other; bench kick, #1 at +45).
             previous = blend_poses(self.lean.pelvis, plan.kick_warm_start(0.0), carried)
         elif self.phase == Phase.KICK:
             t = plan.kick_parameter(s)

@@ -280,6 +280,8 @@ class KickPlanner:
                     if scale == self.spec.planning.run_scales[0] and shift == shifts[0]:
                         reasons.append(f"footOrientation {math.degrees(fo):.0f} deg: {problem}")
         if near_ball is not None:
+            near_ball.notes.append(f"the foot passes the ball with {near_ball.raise_ball_margin_m * 1000:.0f} mm "
+                                   f"to spare: no route keeps {self.spec.planning.ball_margin_m * 1000:.0f} mm")
             return near_ball
         if table1.foot_orientation_deg == "auto" and len(candidates) < len(
                 self.spec.planning.candidate_orientations_deg):

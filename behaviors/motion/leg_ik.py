@@ -1081,12 +1081,15 @@ def _position_first(g: LegGeometry, t: Sequence[float], twist_weight: float = 1.
     _, q = _best_exact_position_yaw(g, work, yaws, max(yaws[1] - yaws[0], 1e-9), twist_weight,
                                     (lo, hi))
     if q is None and yaw_window is not None:
-        # Not reachable exactly within the window: the nearest position at its edges. The
-        # next window then moves on by a cycle's turn, so that HipYawPitch moves toward a
-        # solution out of the window at its motor's speed instead of jumping there.
-        edges = [_fixed_yaw_solution(g, work, yaw) for yaw in (lo, hi)]
-        best = min(edges, key=lambda e: (round(e.position_error_m, 9), e.orientation_error_rad))
-        return _solution(g, t, best.angles)
+        # Not reachable exactly within the window: the answer without it if its HipYawPitch
+        # is inside, else the best with HipYawPitch at the window's edge nearer to it. The
+        # next window moves on by a cycle's turn, so HipYawPitch goes to a solution outside
+        # at its motor's speed instead of jumping there.
+        free = _position_first(g, t, twist_weight)
+        if lo <= free.angles[0] <= hi:
+            return free
+        edge = lo if free.angles[0] < lo else hi
+        return _solution(g, t, _fixed_yaw_solution(g, work, edge).angles)
     if q is None:
         start = _clipped(g, _analytic(g, work, 1.0))
         nearest = _clipped(g, _nearest_position_angles(g, work, start))
