@@ -506,6 +506,19 @@ def test_the_aim_offset_aims_the_kick_less_far_toward_the_support_foot(spec, bod
     assert kick._direction_in_s() == pytest.approx(sign * math.radians(45.0) + 0.1)
 
 
+def _kick_in_phase(spec, body, posture, plan, phase: Phase, planner=None):
+    """An OmniKick in `phase` of `plan`, left foot supporting from the `lean` posture (no start
+    needed: the set-up start() and the Lean phase would make)."""
+    from behaviors.kick.omni_kick import OmniKick
+
+    kick = OmniKick(spec, body, BALL_RADIUS)
+    kick.plan, kick.lean, kick.support = plan, posture, "left"
+    kick.start_joints = posture.joints
+    kick.com_target = (planner or KickPlanner(spec, body, BALL_RADIUS)).com_target("left")
+    kick.phase = phase
+    return kick
+
+
 @pytest.mark.parametrize("phase_name", ["RAISE", "RETURN"])
 def test_raise_and_return_postures_do_not_depend_on_the_last_cycles_pelvis(lean, spec, body,
                                                                           phase_name):
@@ -513,13 +526,9 @@ def test_raise_and_return_postures_do_not_depend_on_the_last_cycles_pelvis(lean,
     two solutions every cycle (HipYawPitch by 17 deg); the pelvis each posture is solved
     from now depends on its phase fraction only (HipYawPitch's window on the last cycle's
     value is tested apart)."""
-    from behaviors.kick.omni_kick import OmniKick
-
     planner, posture, plan = _plan_at(lean, spec, (0.15, -0.06), 0.0)
-    kick = OmniKick(spec, body, BALL_RADIUS)
-    kick.plan, kick.lean, kick.support, kick.home = plan, posture, "left", lean[2]
-    kick.start_joints, kick.com_target = posture.joints, planner.com_target("left")
-    kick.phase = getattr(Phase, phase_name)
+    kick = _kick_in_phase(spec, body, posture, plan, getattr(Phase, phase_name), planner)
+    kick.home = lean[2]
     answers = []
     for turn in (0.0, math.radians(10.0)):
         last = posture.pelvis.copy()
@@ -682,12 +691,7 @@ def test_an_anchor_weight_of_zero_holds_the_ankle_as_no_anchor_does(lean, spec):
 def _executed_raise_soles(planner, spec, posture, plan, ts):
     """The kicking soles (S) that OmniKick commands in its Raise phase where it is at raise
     curve parameters `ts` (left foot supporting, as after the `lean` fixture)."""
-    from behaviors.kick.omni_kick import OmniKick
-
-    kick = OmniKick(spec, planner.body, BALL_RADIUS)
-    kick.plan, kick.lean, kick.support = plan, posture, "left"
-    kick.start_joints, kick.com_target = posture.joints, planner.com_target("left")
-    kick.phase = Phase.RAISE
+    kick = _kick_in_phase(spec, planner.body, posture, plan, Phase.RAISE, planner)
     carry = spec.phases.raise_s / (spec.phases.raise_s + spec.phases.raise_hold_s)
     soles = []
     for t in ts:
@@ -753,12 +757,9 @@ CYCLE_S = 0.02  # the agent's cycle (configs/sim.yaml)
 
 def _hip_yaw_pitch_steps(planner, spec, posture, plan, phase, windowed: bool) -> np.ndarray:
     """HipYawPitch's change (rad) from cycle to cycle of `phase` as OmniKick commands it."""
-    from behaviors.kick.omni_kick import HIP_YAW_PITCH, OmniKick
+    from behaviors.kick.omni_kick import HIP_YAW_PITCH
 
-    kick = OmniKick(spec, planner.body, BALL_RADIUS)
-    kick.plan, kick.lean, kick.support = plan, posture, "left"
-    kick.start_joints, kick.com_target = posture.joints, planner.com_target("left")
-    kick.phase = phase
+    kick = _kick_in_phase(spec, planner.body, posture, plan, phase, planner)
     if not windowed:
         kick._hip_yaw_pitch_window = lambda: None
     cycles = int(round(kick._duration(phase) / CYCLE_S))
