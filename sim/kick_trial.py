@@ -110,7 +110,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         recorder.close_up(ball_world)
     contact = world.watch_contact(world.ball_id, robot.id)
     rest_since, kicked_at, estimate_error = None, None, None
-    trace_rows = []
+    trace_rows, soles = [], []
     rolling_started = not any(trial.ball_velocity_xy)
     while world.time_s < timeout_s:
         if not rolling_started and decision.ball_seen_since is not None:
@@ -118,6 +118,8 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
             rolling_started = True
         if trace:
             trace_rows.append(_trace_row(world, robot))
+        if trial.kicker == "omni":
+            soles.append(_sole_poses(world.time_s, robot))
         simulation.step()
         if recorder is not None:
             recorder.maybe_capture()
@@ -145,6 +147,8 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     result["rest_time_s"] = (None if rest_since is None or kicked_at is None
                              else round(rest_since - kicked_at, 3))
     result["ball_estimate_error_m"] = estimate_error
+    if trial.kicker == "omni":
+        result.update(_support_slip(soles, kick.log))
     if trace:
         result["trace"] = trace_rows
     if trace and trial.kicker == "omni":
@@ -166,6 +170,35 @@ def _estimate_error(agent, robot, world) -> float | None:
     offset = world.ball_position()[:2] - pelvis.position[:2]
     truth = np.array([c * offset[0] + s * offset[1], -s * offset[0] + c * offset[1]])
     return round(float(np.linalg.norm(truth - agent.world.ball.position[:2])), 4)
+
+
+def _sole_poses(time_s: float, robot) -> tuple[float, np.ndarray, np.ndarray]:
+    """(time s, left sole (x, y m, yaw rad), right sole) in the world frame: ground truth."""
+    def planar(link):
+        pose = robot.link_pose(link)
+        return np.array([pose.position[0], pose.position[1],
+                         math.atan2(pose.rotation[1, 0], pose.rotation[0, 0])])
+    return time_s, planar("l_sole"), planar("r_sole")
+
+
+def _support_slip(soles: list, log) -> dict:
+    """How far the support sole slid (mm) and turned (deg) on the ground from the Lean's start
+    to the Kick phase's end: the plan assumes it stays put (its frame S is the support sole
+    at the kick's start), and a sole that spins under a fast swing moves the ball in S by the
+    turn times the ball's distance from it. None for a kick that did not get that far."""
+    starts = {}
+    for time_s, name in log.phases:  # the last kick's phases (a refused kick has none)
+        starts[name] = time_s
+    none = {"support_slip_mm": None, "support_slip_deg": None}
+    if log.plan is None or "Lean" not in starts or "Return" not in starts or not soles:
+        return none
+    side = 1 if log.plan.support == "left" else 2
+    times = np.array([row[0] for row in soles])
+    at = lambda t: soles[int(np.clip(np.searchsorted(times, t), 0, len(soles) - 1))][side]
+    before, after = at(starts["Lean"]), at(starts["Return"])
+    turn = math.degrees(wrap(float(after[2] - before[2])))
+    return {"support_slip_mm": round(1000.0 * float(np.hypot(*(after[:2] - before[:2]))), 1),
+            "support_slip_deg": round(turn, 2)}
 
 
 def _trace_row(world, robot) -> dict:

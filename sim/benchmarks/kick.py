@@ -97,7 +97,23 @@ def cell_summary(results: list[dict], min_distance: float) -> dict:
             "mean_walk_m": round(float(np.mean([r.get("reposition", {}).get("walk_m", 0.0)
                                                 for r in kicked])), 3),
         })
+    turns = [abs(r["support_slip_deg"]) for r in kicked if r.get("support_slip_deg") is not None]
+    if turns:  # the support sole's turn on the ground, Lean to the Kick's end (sim/kick_trial.py)
+        row["max_support_slip_deg"] = round(float(max(turns)), 2)
     return row
+
+
+def slip_summary(results: list[dict]) -> dict:
+    """The support sole's turn and slide on the ground from the Lean to the Kick's end, over
+    every kick that got that far: the plan assumes the sole stays put."""
+    turns = [abs(r["support_slip_deg"]) for r in results if r.get("support_slip_deg") is not None]
+    slides = [r["support_slip_mm"] for r in results if r.get("support_slip_mm") is not None]
+    if not turns:
+        return {"mean_support_slip_deg": None, "max_support_slip_deg": None,
+                "max_support_slip_mm": None}
+    return {"mean_support_slip_deg": round(float(np.mean(turns)), 2),
+            "max_support_slip_deg": round(float(np.max(turns)), 2),
+            "max_support_slip_mm": round(float(np.max(slides)), 1)}
 
 
 def summarise(results: list[dict], spec: KickBenchSpec) -> dict:
@@ -122,6 +138,7 @@ def summarise(results: list[dict], spec: KickBenchSpec) -> dict:
         "max_contact_time_s": (round(float(max(c["mean_contact_time_s"] for c in kicked)), 3)
                                if kicked else None),
     }
+    summary.update(slip_summary(results))
     return {"summary": summary, "cells": cells}
 
 
