@@ -63,6 +63,12 @@ phases:
   # seed 0: 3 falls in 150, each after a walk, each as the foot landed). The rest of the way
   # down is then spread over the CoM's move.
   touchdown_load_n: 8.0
+  # The kicking foot turns to its kicking yaw between these fractions of the Raise's carry
+  # (raise_s) and back between these of the Return, smoothly in time. The turn was once
+  # squeezed into 0.15 s of the Raise (up to 7 rad/s of the sole, past what HipYawPitch can
+  # turn) and the support sole spun on the ground under it, by up to 13 deg before the strike.
+  raise_turn: [0.2, 1.0]    # from once the foot is off the ground to the curve's start
+  return_turn: [0.0, 0.8]   # done before the foot comes down
   lift_height_m: 0.04
   pelvis_height_m: 0.21 # above the support sole in single support (stand: 0.229): more reach
   command_lead_s: 0.02  # the servos lag their targets: send each target this much earlier
@@ -88,6 +94,12 @@ stability:
   ankle_damping_s: 0.03
 
 planning:
+  # An executed kick changes HipYawPitch's speed by at most this (rad/s^2): the IK keeps it
+  # within what that allows from the last two postures where it can (behaviors/kick/
+  # omni_kick.py). The Raise's turn needs up to about 30; the leg's swing about the yaw
+  # axis turns the robot on its support sole, which spun where HipYawPitch went a full
+  # motor turn per cycle back and forth (about 400).
+  hip_yaw_pitch_max_acceleration_radps2: 60.0
   candidate_orientations_deg: [0, 90, -90, 180]   # front, left side, right side, heel
   # Where the joint limits keep the kicking sole from its planned orientation, the IK trades a
   # twist about the sole's normal against a tilt of the normal, weighing the twist this many

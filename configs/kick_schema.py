@@ -69,9 +69,22 @@ class Phases(Strict):
     touchdown_load_n: float = Field(gt=0, description=(
         "a kicking foot's sole load (N) that ends its way down in UnRaise early: the CoM then "
         "moves back between the feet at once"))
+    raise_turn: tuple[float, float] = Field(description=(
+        "fractions of the Raise's carry (time) between which the foot turns to its kicking yaw"))
+    return_turn: tuple[float, float] = Field(description=(
+        "fractions of the Return (time) between which the foot turns back"))
     lift_height_m: float = Field(gt=0, description="of the sole while the foot is carried")
     pelvis_height_m: float = Field(gt=0, description="above the support sole in single support")
     command_lead_s: float = Field(ge=0, description="targets sent this far ahead in single support")
+
+    @model_validator(mode="after")
+    def _turn_windows(self) -> "Phases":
+        for name in ("raise_turn", "return_turn"):
+            start, end = getattr(self, name)
+            if not 0.0 <= start < end <= 1.0:
+                raise ValueError(f"{name} must be two phase fractions 0 <= start < end <= 1, "
+                                 f"got [{start}, {end}]")
+        return self
 
 
 class StabilitySpec(Strict):
@@ -94,6 +107,8 @@ class StabilitySpec(Strict):
 
 
 class PlanningSpec(Strict):
+    hip_yaw_pitch_max_acceleration_radps2: float = Field(gt=0, description=(
+        "how fast an executed kick may change HipYawPitch's speed (rad/s^2)"))
     candidate_orientations_deg: list[float] = Field(min_length=1)
     ik_twist_weight: float = Field(gt=0, description=(
         "how much the leg IK weighs a twist of the kicking sole about its normal against a "

@@ -535,7 +535,7 @@ def test_raise_and_return_postures_do_not_depend_on_the_last_cycles_pelvis(lean,
         last[:3, :3] = last[:3, :3] @ rot_z(turn)
         last[:2, 3] += [0.01 * math.cos(turn), 0.01]
         kick._last_pelvis = last
-        kick._last_hip_yaw_pitch = None  # no motor-speed window: the pelvis alone is tested
+        kick._hip_yaw_pitch_history = []  # no motor-speed window: the pelvis alone is tested
         answers.append(kick._posture(0.9).joints)
     assert np.allclose(answers[0], answers[1])
 
@@ -695,7 +695,7 @@ def _executed_raise_soles(planner, spec, posture, plan, ts):
     carry = spec.phases.raise_s / (spec.phases.raise_s + spec.phases.raise_hold_s)
     soles = []
     for t in ts:
-        kick._last_hip_yaw_pitch = None  # each point as the planner checks it, on its own
+        kick._hip_yaw_pitch_history = []  # each point as the planner checks it, on its own
         executed = kick._posture(carry * inverse_time_law("smoothstep", float(t)))
         soles.append(planner.body.reached_sole(executed.legs.right, executed.pelvis))
     return soles
@@ -755,8 +755,10 @@ def test_a_carried_foot_may_fall_short_of_its_route_by_carry_miss_m_only(lean, s
 CYCLE_S = 0.02  # the agent's cycle (configs/sim.yaml)
 
 
-def _hip_yaw_pitch_steps(planner, spec, posture, plan, phase, windowed: bool) -> np.ndarray:
-    """HipYawPitch's change (rad) from cycle to cycle of `phase` as OmniKick commands it."""
+def _hip_yaw_pitch_steps(planner, spec, posture, plan, phase, windowed: bool,
+                         signed: bool = False) -> np.ndarray:
+    """HipYawPitch's change (rad) from cycle to cycle of `phase` as OmniKick commands it
+    (its size, or with `signed` the change itself)."""
     from behaviors.kick.omni_kick import HIP_YAW_PITCH
 
     kick = _kick_in_phase(spec, planner.body, posture, plan, phase, planner)
@@ -767,20 +769,98 @@ def _hip_yaw_pitch_steps(planner, spec, posture, plan, phase, windowed: bool) ->
     for k in range(cycles + 1):
         kick._time_s = k * CYCLE_S
         angles.append(kick._posture(k / cycles).joints[HIP_YAW_PITCH])
-    return np.abs(np.diff(angles))
+    steps = np.diff(angles)
+    return steps if signed else np.abs(steps)
 
 
-def test_the_executed_hip_yaw_pitch_turns_no_faster_than_its_motor(lean, spec):
+def test_the_executed_hip_yaw_pitch_changes_its_speed_no_faster_than_allowed(lean, spec):
     """Two HipYawPitch values can orient the sole about as well; solved afresh every cycle,
     the Return's posture jumped between them (16 deg in one cycle in bench kick, and the robot
-    fell). Each posture now keeps HipYawPitch within what the motor turns in a cycle."""
+    fell); kept within the motor's speed alone, HipYawPitch went a full cycle's turn back and
+    forth every cycle at a raise's end (the support sole spun under it). Its speed now stays
+    within the motor's and changes by at most hip_yaw_pitch_max_acceleration_radps2 from
+    cycle to cycle, in Raise and Return."""
     planner, posture, home = lean
-    ball = np.array([home[0, 3] + 0.15, home[1, 3] - 0.02, BALL_RADIUS])  # from the kicking sole
-    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(30.0),
-                        table1_for(spec, 30.0))
+    ball = np.array([home[0, 3] + 0.16, home[1, 3] + 0.06, BALL_RADIUS])
+    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(60.0),
+                        table1_for(spec, 60.0))
     assert not isinstance(plan, Refusal), plan
+    change = spec.planning.hip_yaw_pitch_max_acceleration_radps2 * CYCLE_S ** 2
     turn = planner.body.model.max_velocity[JOINT_INDEX["LHipYawPitch"]] * CYCLE_S
-    free = _hip_yaw_pitch_steps(planner, spec, posture, plan, Phase.RETURN, windowed=False)
-    assert free.max() > turn  # here the unconstrained posture does turn too fast
-    kept = _hip_yaw_pitch_steps(planner, spec, posture, plan, Phase.RETURN, windowed=True)
-    assert kept.max() <= turn + 1e-9
+    free = _hip_yaw_pitch_steps(planner, spec, posture, plan, Phase.RETURN, windowed=False,
+                                signed=True)
+    assert np.abs(np.diff(free)).max() > 2.0 * change  # unconstrained, it does change faster
+    for phase in (Phase.RAISE, Phase.RETURN):
+        steps = _hip_yaw_pitch_steps(planner, spec, posture, plan, phase, windowed=True,
+                                     signed=True)
+        assert np.abs(steps).max() > 0.01  # the phase does turn the foot
+        assert np.abs(np.diff(steps)).max() <= change + 1e-9
+        assert abs(steps[0]) <= change + 1e-9  # from rest
+        assert np.abs(steps).max() <= turn + 1e-9
+
+
+def test_the_pelvis_turn_brackets_a_residual_that_half_steps_cannot_settle():
+    """A residual four times as steep as the half step assumes sends the half steps back and
+    forth across the root for ever; once the sign has changed, the secant lands on it."""
+    from behaviors.kick.body import YAW_STEP, PelvisTurn
+
+    root = 0.1
+    residual = lambda x: 4.0 * (x - root)
+    x = 0.0
+    for _ in range(6):  # the half steps alone
+        x -= YAW_STEP * residual(x)
+    assert abs(x - root) == pytest.approx(root)
+    turn = PelvisTurn()
+    for _ in range(6):
+        turn.step(residual(turn.total))
+    assert turn.total == pytest.approx(root, abs=1e-9)
+
+
+def test_the_foot_turns_smoothly_in_time_within_its_window(spec):
+    """The Raise's turn runs from none at raise_turn[0] of the carry's time to all of it at
+    raise_turn[1], smooth in time: its speed at most 1.5 times the mean over that window
+    (it was 2.7 times: smoothed over the curve parameter, itself smoothstep in time)."""
+    from behaviors.kick.planner import turning
+
+    window = tuple(spec.phases.raise_turn)
+    times = np.linspace(0.0, 1.0, 2001)
+    shares = np.array([turning(time_law("smoothstep", float(x)), window) for x in times])
+    assert shares[times <= window[0]].max() == pytest.approx(0.0, abs=1e-6)
+    assert shares[times >= window[1]].min() == pytest.approx(1.0, abs=1e-6)
+    speed = np.diff(shares) / np.diff(times)
+    assert speed.min() >= -1e-6
+    assert speed.max() <= 1.5 / (window[1] - window[0]) + 1e-2
+
+
+def test_turn_windows_must_be_ordered_phase_fractions(tmp_path):
+    """A turn window that is not 0 <= start < end <= 1 is refused, naming the file and key."""
+    import yaml
+
+    data = yaml.safe_load((CONFIG_DIR / "kick.yaml").read_text())
+    data["phases"]["raise_turn"] = [0.8, 0.2]
+    path = tmp_path / "kick.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(ConfigError, match="raise_turn"):
+        load(KickSpec, path)
+
+
+def test_the_planner_checks_a_hip_yaw_pitch_its_motor_can_follow(lean, spec):
+    """Checked pose by pose, a cross kick's Raise went from one HipYawPitch branch to another,
+    about as good (0.40 rad between two check points, 18 ms apart), and the executed motion
+    could not follow: the foot met the ball turned a few degrees off. The checked values now
+    run from the Lean's through the Raise, the Kick and the Return within the motor's speed
+    at the times the phases reach the check points."""
+    from behaviors.kick.omni_kick import HIP_YAW_PITCH
+
+    planner, posture, home = lean
+    ball = np.array([home[0, 3] + 0.17, home[1, 3] + 0.04, BALL_RADIUS])
+    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(45.0),
+                        table1_for(spec, 45.0))
+    assert not isinstance(plan, Refusal), plan
+    times = planner._check_times(plan, plan.kick_check_ts)
+    t = np.concatenate([[-1.0]] + [times[c] for c in ("raise", "kick", "return")])
+    yaws = np.concatenate([[posture.joints[HIP_YAW_PITCH]]]
+                          + [plan.checked_hip_yaw_pitch[c] for c in ("raise", "kick", "return")])
+    speed = planner.body.model.max_velocity[HIP_YAW_PITCH]
+    assert np.all(np.abs(np.diff(yaws)) <= speed * np.diff(t) + 1e-9)
+    assert np.ptp(plan.checked_hip_yaw_pitch["raise"]) > 0.2  # the foot does turn

@@ -329,10 +329,11 @@ def test_position_first_uses_the_hip_yaw_pitch(ik):
 
 
 def test_a_yaw_window_keeps_hip_yaw_pitch_within_it(ik):
-    """Far forward and flat (the best HipYawPitch is not 0): within a window around 0 that can
-    still reach the position, the answer stays in it, the position exact; where the position
-    cannot be reached within it, the answer sits at the window's edge nearer to reaching it,
-    not at the far solution."""
+    """Far forward and flat (the best HipYawPitch is not 0): within a window that can still
+    reach the position, the answer stays in it, the position exact; where the position cannot
+    be reached within it, HipYawPitch stays at the held value (the window's middle) unless
+    another value in the window misses by YAW_HOLD_MISS_M less, and then goes to the one
+    that misses least, not to the far solution."""
     target = pose12_from_xyz_rpy(0.18, 0.05, -0.05)
     free = ik.solve(LEFT, target, "position-first")
     best = free.angles[0]
@@ -341,15 +342,47 @@ def test_a_yaw_window_keeps_hip_yaw_pitch_within_it(ik):
     assert window[0] - 1e-12 <= kept.angles[0] <= window[1] + 1e-12
     if kept.position_error_m < 1e-9:
         assert kept.orientation_error_rad >= free.orientation_error_rad - 1e-9
-    around_zero = (-0.005, 0.005)  # 0 cannot reach the position (the test above)
-    edge = ik.solve(LEFT, target, "position-first", yaw_window=around_zero)
-    assert edge.angles[0] == pytest.approx(around_zero[1] if best > 0 else around_zero[0])
-    assert 0.0 < edge.position_error_m < ik.solve_fixed_hip_yaw_pitch(LEFT, target, 0.0
-                                                                     ).position_error_m + 1e-12
+
+    def miss(yaw):
+        return ik.solve_fixed_hip_yaw_pitch(LEFT, target, yaw).position_error_m
+
+    toward = 1.0 if best > 0 else -1.0
+    narrow = (-0.005, 0.005)  # 0 cannot reach the position (the test above): within 1 mm
+    assert abs(miss(0.005) - miss(-0.005)) < leg_ik.YAW_HOLD_MISS_M
+    held = ik.solve(LEFT, target, "position-first", yaw_window=narrow)
+    assert held.angles[0] == pytest.approx(0.0, abs=1e-12)
+    assert held.position_error_m == pytest.approx(miss(0.0))
+    wide = (-0.05, 0.05)  # its edge toward the solution misses by more than 1 mm less
+    assert miss(0.05 * toward) < miss(0.0) - leg_ik.YAW_HOLD_MISS_M
+    edge = ik.solve(LEFT, target, "position-first", yaw_window=wide)
+    assert edge.angles[0] == pytest.approx(0.05 * toward)
+    assert 0.0 < edge.position_error_m < miss(0.0)
+    kept_hold = ik.solve(LEFT, target, "position-first", yaw_window=wide, yaw_hold=0.05 * toward)
+    assert kept_hold.angles[0] == pytest.approx(0.05 * toward)
     with pytest.raises(ValueError):
-        ik.solve(LEFT, target, "full", yaw_window=around_zero)
+        ik.solve(LEFT, target, "full", yaw_window=narrow)
     with pytest.raises(ValueError):
         ik.solve(LEFT, target, "position-first", yaw_window=(0.1, -0.1))
+
+
+def test_a_yaw_window_goes_downhill_from_the_held_value(ik, monkeypatch):
+    """Where two HipYawPitch values orient the sole about equally well (an error with two
+    valleys, here a synthetic one), the answer within a window is the bottom of the held
+    value's valley, not the window's best: a motion solved pose by pose stays in its valley
+    instead of jumping between them as one or the other gets deeper."""
+    valleys = (0.30, 0.40)
+
+    def error(g, t, yaw, extra_starts=True, twist_weight=1.0):
+        depth = 0.010 if abs(yaw - valleys[1]) < abs(yaw - valleys[0]) else 0.0
+        return min(abs(yaw - v) for v in valleys) + depth, np.full(6, yaw)
+
+    monkeypatch.setattr(leg_ik, "_orientation_error_for_yaw", error)
+    g = ik.geometry[LEFT]
+    yaws = np.linspace(0.27, 0.43, leg_ik.YAW_WINDOW_GRID_POINTS).tolist()
+    spacing = yaws[1] - yaws[0]
+    for held, valley in ((0.39, valleys[1]), (0.42, valleys[1]), (0.32, valleys[0])):
+        _, q = leg_ik._local_exact_position_yaw(g, None, yaws, held, spacing, 1.0)
+        assert q[0] == pytest.approx(valley, abs=1e-4)
 
 
 def test_limits_respected_and_residuals_honest_for_random_targets(ik):

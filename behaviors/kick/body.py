@@ -81,6 +81,63 @@ class Posture:
         return self.legs.left.position_reachable and self.legs.right.position_reachable
 
 
+def hip_yaw_pitch_window(history: list[tuple[float, float]], time_s: float,
+                         max_velocity: float, max_acceleration: float
+                         ) -> tuple[float, float] | None:
+    """HipYawPitch values (rad) the motor can reach by `time_s` (s) from its last values
+    (`history`: (time s, angle rad), newest last; the last two count): within `max_velocity`
+    (rad/s) of the last value, and within `max_acceleration` (rad/s^2) of going on at the
+    last turn's speed (from rest with one value). None without a history. Used alike by the
+    planner's check, point by point, and by the executed kick, cycle by cycle."""
+    if not history:
+        return None
+    since, angle = history[-1]
+    dt = max(time_s - since, 0.0)
+    speed = 0.0
+    if len(history) >= 2:
+        before, previous = history[-2]
+        if since > before:
+            speed = (angle - previous) / (since - before)
+    turn = max_velocity * dt
+    ahead = angle + speed * dt
+    change = max_acceleration * dt * dt
+    lo, hi = max(angle - turn, ahead - change), min(angle + turn, ahead + change)
+    return (lo, hi) if lo <= hi else (ahead, ahead)
+
+
+class PelvisTurn:
+    """The pelvis yaw search of :meth:`KickBody.solve`: the turn (rad) that makes the support
+    leg's yaw residual vanish. A pelvis turn changes the support foot's target yaw and,
+    through the kicking leg's HipYawPitch, its reached yaw by about as much again: half a
+    step (YAW_STEP) lands on the consistent yaw instead of oscillating around it. Where the
+    kicking leg works at a joint limit its HipYawPitch answers a small turn with a large
+    change, and the half steps went back and forth across the root (HipYawPitch 0.27 and 0.41
+    rad on alternate iterations, the last one deciding which was sent: bench kick seed 0, #3
+    toward -45, a held foot whose target turned by 4.8 deg every cycle). Once the residual has
+    changed sign the root is bracketed, and a half step that would leave the bracket is
+    replaced by the secant's (regula falsi) point."""
+
+    def __init__(self) -> None:
+        self.total = 0.0  # turned so far (rad)
+        self._low: tuple[float, float] | None = None   # (total, residual) with residual < 0
+        self._high: tuple[float, float] | None = None  # ... with residual > 0
+
+    def step(self, residual: float) -> float:
+        """The next turn (rad) after the residual (rad) at the current total."""
+        point = (self.total, residual)
+        if residual < 0.0:
+            self._low = point
+        elif residual > 0.0:
+            self._high = point
+        target = self.total - YAW_STEP * residual
+        if self._low is not None and self._high is not None:
+            (a, ra), (b, rb) = self._low, self._high
+            if not min(a, b) < target < max(a, b):  # the half step leaves the bracket
+                target = a - ra * (b - a) / (rb - ra)
+        turn, self.total = target - self.total, target
+        return turn
+
+
 class KickBody:
     """The robot seen from its support foot: sole geometry, leg IK, mass model."""
 
@@ -125,7 +182,8 @@ class KickBody:
               base_joints: np.ndarray, com_target: np.ndarray | None, com_iterations: int = 3,
               yaw_iterations: int = 3, anchor: np.ndarray | None = None,
               give_up_miss_m: float | None = None, anchor_weight: float = 1.0,
-              yaw_window: tuple[float, float] | None = None) -> Posture:
+              yaw_window: tuple[float, float] | None = None,
+              yaw_hold: float | None = None) -> Posture:
         """Joint angles for the kicking sole at `kick_sole` (in S) with the pelvis near `pelvis`
         (in S; its yaw and, when `com_target` is given, its x, y are adjusted as the module
         docstring says). Arms and head keep `base_joints`.
@@ -138,7 +196,8 @@ class KickBody:
 
         With `yaw_window` (rad) the shared HipYawPitch is kept within it where it can be
         (:meth:`LegIK.solve`): an executed motion passes the last posture's value and the
-        turn its motor can make in a cycle.
+        turn its motor can make in a cycle, and `yaw_hold` the value it keeps where others
+        in the window do not do better (:meth:`LegIK.solve`).
 
         With `give_up_miss_m`, a kicking ankle that misses its target by more than that (m)
         after an iteration ends the iterations: the pelvis moves by millimetres from one to
@@ -153,8 +212,10 @@ class KickBody:
         anchor_target = None if anchor is None else (kick_sole @ np.append(anchor, 1.0))[:3]
         joints = base_joints.copy()
         iterations = max(com_iterations if com_target is not None else 1, yaw_iterations)
+        turn = PelvisTurn()
         for k in range(iterations):
-            legs = self._solve_legs(support, pelvis, support_ankle, kick_ankle, yaw_window)
+            legs = self._solve_legs(support, pelvis, support_ankle, kick_ankle, yaw_window,
+                                    yaw_hold)
             for side in (support, kick):
                 joints[leg_indices(side)] = getattr(legs, side).angles
             residual = getattr(legs, support).yaw_error_rad
@@ -166,10 +227,7 @@ class KickBody:
             if abs(residual) < YAW_TOLERANCE_RAD and np.linalg.norm(com_error) < COM_TOLERANCE_M:
                 break
             if k < yaw_iterations:
-                # A pelvis turn changes the support foot's target yaw and, through the kicking
-                # leg's HipYawPitch, its reached yaw by about as much again: half a step lands
-                # on the consistent yaw instead of oscillating around it.
-                pelvis[:3, :3] = pelvis[:3, :3] @ rot_z(-YAW_STEP * residual)
+                pelvis[:3, :3] = pelvis[:3, :3] @ rot_z(turn.step(residual))
             if k < com_iterations:
                 pelvis[:2, 3] += com_error
             if anchor_target is not None:
@@ -191,13 +249,14 @@ class KickBody:
         return anchor_target - (reached @ np.append(anchor, 1.0))[:3]
 
     def _solve_legs(self, support: str, pelvis: np.ndarray, support_ankle: np.ndarray,
-                    kick_ankle: np.ndarray, yaw_window: tuple[float, float] | None = None
-                    ) -> LegsSolution:
+                    kick_ankle: np.ndarray, yaw_window: tuple[float, float] | None = None,
+                    yaw_hold: float | None = None) -> LegsSolution:
         inverse = np.linalg.inv(pelvis)
         targets = {support: pose12_from(inverse @ support_ankle),
                    other(support): pose12_from(inverse @ kick_ankle)}
         return self.ik.solve_legs(targets["left"], targets["right"], priority=other(support),
-                                  mode="position-first", yaw_window=yaw_window)
+                                  mode="position-first", yaw_window=yaw_window,
+                                  yaw_hold=yaw_hold)
 
     def reached_sole(self, solution, pelvis: np.ndarray) -> np.ndarray:
         """The sole pose (4x4, S) that a leg solution reaches with the pelvis at `pelvis`."""

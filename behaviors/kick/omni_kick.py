@@ -18,7 +18,8 @@ import numpy as np
 
 from agent.interface import JOINT_INDEX
 from behaviors.base import Behavior
-from behaviors.kick.body import KickBody, Posture, blend_poses, other, rot_z, transform, yaw_of
+from behaviors.kick.body import (KickBody, Posture, blend_poses, hip_yaw_pitch_window, other, rot_z,
+                                 transform, yaw_of)
 from behaviors.kick.phases import (SINGLE_SUPPORT, Phase, inverse_time_law, next_phase,
                                    time_law)
 from behaviors.kick.planner import KickPlan, KickPlanner, Refusal, raise_anchor_weight
@@ -74,7 +75,8 @@ class OmniKick(Behavior):
         self.plan: KickPlan | None = None
         self._touchdown: tuple[float, float] | None = None
         self._time_s = 0.0
-        self._last_hip_yaw_pitch: tuple[float, float] | None = None  # (time s, angle rad)
+        # the last postures' HipYawPitch (time s, angle rad), newest last
+        self._hip_yaw_pitch_history: list[tuple[float, float]] = []
 
     # --- the computational part -----------------------------------------------------------
 
@@ -96,7 +98,7 @@ class OmniKick(Behavior):
         self._last_pelvis = None
         # No window for the first posture: seeded with the measured HipYawPitch instead,
         # bench kick seed 0 gave 0.85 / 2.81 deg against 0.72 / 2.17 without (not traced).
-        self._last_hip_yaw_pitch = None
+        self._hip_yaw_pitch_history = []
         self._unraise_com = None
         self._touchdown = None  # (UnRaise fraction, foot progress) when the foot met the ground
         refusal = self._ball_refusal(world)
@@ -238,19 +240,32 @@ class OmniKick(Behavior):
         if window is not None and window[0] < window[1] and min(
                 abs(angle - window[0]), abs(angle - window[1])) < 1e-9:
             self.log.hip_yaw_pitch_held += 1
-        self._last_hip_yaw_pitch = (self._time_s, angle)
+        self._hip_yaw_pitch_history = self._hip_yaw_pitch_history[-1:] + [(self._time_s, angle)]
         return posture
 
     def _hip_yaw_pitch_window(self) -> tuple[float, float] | None:
-        """HipYawPitch values (rad) the motor can reach from the last posture's by now. Two
-        values can turn the sole about as well where the leg works at a joint limit, and the
-        posture solved each cycle jumped between them (16 deg in one cycle and back four
-        cycles later, in Return: bench kick seed 0, #2 toward -45, which then fell)."""
-        if self._last_hip_yaw_pitch is None:
-            return None
-        since, angle = self._last_hip_yaw_pitch
-        turn = self.body.model.max_velocity[HIP_YAW_PITCH] * max(self._time_s - since, 0.0)
-        return angle - turn, angle + turn
+        """HipYawPitch values (rad) the motor can reach from the last postures' by now: within
+        its speed limit of the last value, and within `hip_yaw_pitch_max_acceleration_radps2`
+        of going on at the last turn's speed (from rest after the first posture). Two values
+        can turn the sole about as well where the leg works at a joint limit, and the posture
+        solved each cycle jumped between them: 16 deg in one cycle and back four cycles later
+        (Return, bench kick seed 0, #2 toward -45, which then fell); within the speed limit
+        alone, a full cycle's turn (4.8 deg) back and forth every cycle at a raise's end (#3
+        toward -45), and the support sole spun on the ground under it."""
+        return hip_yaw_pitch_window(self._hip_yaw_pitch_history, self._time_s,
+                                    self.body.model.max_velocity[HIP_YAW_PITCH],
+                                    self.spec.planning.hip_yaw_pitch_max_acceleration_radps2)
+
+    def _hip_yaw_pitch_hold(self, curve: str | None = None, t: float = 0.0) -> float | None:
+        """The HipYawPitch (rad) a posture keeps where others in its window do no better: on a
+        checked curve the checked posture's (two values can orient the sole about as well,
+        and a posture that went downhill from the last value ended in the other valley from
+        the one checked, the foot turned a few degrees off at contact: bench kick seed 0, #2
+        toward +45, 12 deg off); else the last posture's."""
+        planned = None if curve is None else self.plan.planned_hip_yaw_pitch(curve, t)
+        if planned is not None:
+            return planned
+        return self._hip_yaw_pitch_history[-1][1] if self._hip_yaw_pitch_history else None
 
     def _phase_posture(self, s: float, window: tuple[float, float] | None) -> Posture:
         p, plan = self.spec.planning, self.plan
@@ -259,7 +274,8 @@ class OmniKick(Behavior):
             pelvis = blend_poses(self.pelvis_start, self.lean.pelvis, u)
             target = self.com_start + u * (self.com_target - self.com_start)
             return self.body.solve(self.support, pelvis, self.home, self.start_joints, target,
-                                   p.com_iterations, p.yaw_iterations, yaw_window=window)
+                                   p.com_iterations, p.yaw_iterations, yaw_window=window,
+                                   yaw_hold=self._hip_yaw_pitch_hold())
         if self.phase == Phase.RAISE:  # along the carry, then held at the curve start
             carried = min(1.0, s * self._duration(Phase.RAISE) / self.spec.phases.raise_s)
             # anchored on the striking point by the end of the carry, as in the Kick phase:
@@ -274,14 +290,17 @@ class OmniKick(Behavior):
             # curve start flipped HipYawPitch by 17 to 108 deg every cycle (two solutions,
             # each one's pelvis leading to the other; bench kick, #1 at +45).
             previous = blend_poses(self.lean.pelvis, plan.kick_warm_start(0.0), carried)
+            curve = "raise"
         elif self.phase == Phase.KICK:
             t = plan.kick_parameter(s)
             previous = plan.kick_warm_start(t)
             sole, anchor, anchor_weight = plan.sole_on_kick_curve(t), plan.strike_offset, 1.0
+            curve = "kick"
         elif self.phase == Phase.RETURN:
-            u = time_law("smoothstep", s)
-            sole, anchor, anchor_weight = plan.sole_on_return_curve(u), None, 1.0
-            previous = blend_poses(plan.kick_warm_start(1.0), self.lean.pelvis, u)  # as in Raise
+            t = time_law("smoothstep", s)
+            sole, anchor, anchor_weight = plan.sole_on_return_curve(t), None, 1.0
+            previous = blend_poses(plan.kick_warm_start(1.0), self.lean.pelvis, t)  # as in Raise
+            curve = "return"
         else:  # UnRaise: foot down, then the CoM back between the feet
             foot_down, com_back = self._unraise_progress(s)
             above = plan.sole_on_return_curve(1.0)
@@ -290,10 +309,12 @@ class OmniKick(Behavior):
             pelvis = blend_poses(last, self.pelvis_start, com_back)
             target = self._unraise_com + com_back * (self.com_start - self._unraise_com)
             return self.body.solve(self.support, pelvis, sole, self.start_joints, target,
-                                   p.com_iterations, p.yaw_iterations, yaw_window=window)
+                                   p.com_iterations, p.yaw_iterations, yaw_window=window,
+                                   yaw_hold=self._hip_yaw_pitch_hold())
         posture = self.body.solve(self.support, previous, sole, self.start_joints,
                                   self.com_target, p.com_iterations, p.yaw_iterations,
-                                  anchor=anchor, anchor_weight=anchor_weight, yaw_window=window)
+                                  anchor=anchor, anchor_weight=anchor_weight, yaw_window=window,
+                                  yaw_hold=self._hip_yaw_pitch_hold(curve, t))
         self._last_pelvis = posture.pelvis
         return posture
 

@@ -17,12 +17,17 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from behaviors.kick.body import KickBody, blend_poses, other, rot_z, transform
-from behaviors.kick.phases import time_law
+from agent.interface import JOINT_INDEX
+from behaviors.kick.body import (KickBody, blend_poses, hip_yaw_pitch_window, other, rot_z,
+                                 transform)
+from behaviors.kick.phases import inverse_time_law, time_law
 from behaviors.motion.bezier import DEGREES, BezierCurve, CompositePath
 from behaviors.motion.leg_ik import POSITION_TOLERANCE_M
 from behaviors.motion.stability import convex_hull, polygon_margin
 from configs.kick_schema import KickSpec, Table1
+
+
+HIP_YAW_PITCH = JOINT_INDEX["LHipYawPitch"]  # the one motor both legs' HipYawPitch share
 
 
 @dataclass(frozen=True)
@@ -76,6 +81,10 @@ class KickPlan:
     # The Kick phase's timing along its curve (its duration: table1.duration_s): the time law,
     # slowed where the joints' speed limits bind (KickPlanner._fit_to_joint_speeds).
     kick_timing: KickTiming
+    # Fractions of the Raise's carry and of the Return (time) between which the foot turns
+    # to its kicking yaw and back (configs/kick.yaml phases.raise_turn, return_turn).
+    raise_turn: tuple[float, float]
+    return_turn: tuple[float, float]
     check_margin_m: float = 0.0
     raise_ball_margin_m: float = 0.0  # kept beside the ball on the way to the curve's start
     notes: list[str] = field(default_factory=list)
@@ -83,6 +92,10 @@ class KickPlan:
     # kick_check_ts: each Kick posture is solved from their interpolation (kick_warm_start).
     kick_check_ts: np.ndarray | None = None
     kick_pelvises: list[np.ndarray] = field(default_factory=list)
+    # HipYawPitch (rad) of the checked postures at the same parameters, by curve ("raise",
+    # "kick", "return"): where two values orient the sole about as well, the executed
+    # postures keep to the checked one (planned_hip_yaw_pitch).
+    checked_hip_yaw_pitch: dict[str, np.ndarray] = field(default_factory=dict)
 
     @property
     def kick(self) -> str:
@@ -101,17 +114,25 @@ class KickPlan:
         over the curve, none at contact, forward before it and back after it."""
         return math.radians(self.table1.sole_swing_deg) * (self.contact_fraction - t)
 
+    def planned_hip_yaw_pitch(self, curve: str, t: float) -> float | None:
+        """HipYawPitch (rad) of the checked postures on `curve` at parameter t (linear between
+        the check points), or None when that curve was not checked."""
+        values = self.checked_hip_yaw_pitch.get(curve)
+        if values is None or self.kick_check_ts is None or len(values) != len(self.kick_check_ts):
+            return None
+        return float(np.interp(t, self.kick_check_ts, values))
+
     def sole_on_raise_curve(self, t: float) -> np.ndarray:
         """Kicking sole pose (4x4, S) at parameter t of the Raise phase: the foot turns toward
         its kicking yaw (and swing) only once it is off the ground."""
-        share = turning(t)
+        share = turning(t, self.raise_turn)
         yaw = self.start_yaw + wrap(self.foot_yaw - self.start_yaw) * share
         return transform(swing_rotation(self.direction, self.swing_rad(0.0) * share) @ rot_z(yaw),
                          self.raise_curve(t))
 
     def sole_on_return_curve(self, t: float) -> np.ndarray:
         """Kicking sole pose (4x4, S) at parameter t of the Return phase."""
-        share = turning(t)
+        share = turning(t, self.return_turn)
         yaw = self.foot_yaw + wrap(self.start_yaw - self.foot_yaw) * share
         return transform(swing_rotation(self.direction, self.swing_rad(1.0) * (1.0 - share))
                          @ rot_z(yaw), self.return_curve(t))
@@ -154,11 +175,17 @@ def over_windows(values: np.ndarray, window: int, reduce) -> np.ndarray:
     return np.array([reduce(values[max(0, k - lo):k + window - lo]) for k in range(len(values))])
 
 
-def turning(t: float) -> float:
-    """Share of the foot's turn done at parameter t of a carry: none in the first and last
-    fifth (the foot near the ground), smooth in between."""
-    s = min(max((t - 0.2) / 0.6, 0.0), 1.0)
-    return s * s * (3.0 - 2.0 * s)
+def turning(t: float, window: tuple[float, float]) -> float:
+    """Share of the foot's turn done at parameter t of a carry (Raise or Return, whose
+    parameter runs by the smoothstep time law): smooth in *time*, from none at the window's
+    first phase fraction to all of it at its last. Smoothed over the parameter instead (none
+    in the first and last fifth of t), the turn came in 0.15 s of a 0.35 s Raise, at up to
+    7 rad/s of the sole for a 37 deg turn, past what HipYawPitch can turn (4.2 rad/s), and
+    the support sole spun on the ground under it (up to 13 deg: bench kick seed 0, #3 toward
+    -45 with the left foot, whose kick then missed the ball)."""
+    start, end = window
+    elapsed = inverse_time_law("smoothstep", t)
+    return time_law("smoothstep", (elapsed - start) / max(end - start, 1e-9))
 
 
 def raise_anchor_weight(t: float, start: float) -> float:
@@ -228,6 +255,7 @@ class KickPlanner:
     def __init__(self, spec: KickSpec, body: KickBody, ball_radius: float) -> None:
         self.spec, self.body, self.ball_radius = spec, body, ball_radius
         self.face_height = body.sole_thickness / 2
+        self._yaw_speed = float(body.model.max_velocity[HIP_YAW_PITCH])  # rad/s
 
     def com_target(self, support: str) -> np.ndarray:
         centre = self.body.soles[support].mean(axis=0)
@@ -338,9 +366,11 @@ class KickPlanner:
         above_home = home + [0, 0, self.spec.phases.lift_height_m]
         return_curve = next(self._carry_routes(last_sole, above_home, ball, kick_side, support,
                                                forward_first=False))
+        ph = self.spec.phases
         return KickPlan(support, fo, foot_yaw, start_yaw, strike, curve, raise_curve,
                         return_curve, contact, np.asarray(ball, float), direction, table1,
-                        kick_timing=KickTiming.of_time_law(self.spec.time_law))
+                        kick_timing=KickTiming.of_time_law(self.spec.time_law),
+                        raise_turn=tuple(ph.raise_turn), return_turn=tuple(ph.return_turn))
 
     def _carry_routes(self, start: np.ndarray, end: np.ndarray, ball: np.ndarray,
                       kick_side: str, support: str, forward_first: bool = True
@@ -484,8 +514,17 @@ class KickPlanner:
 
     def _check_and_route(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray
                          ) -> str | None:
-        """Check the kick curve, then pick the first raise and return routes that pass; None
-        when the whole single-support motion is feasible, else what is wrong."""
+        """Check the kick curve, then the whole single-support motion in the order it is
+        executed: the first raise route that passes, the kick curve again, the first return
+        route that passes. None when it is feasible, else what is wrong.
+
+        The first look at the kick curve refuses a curve that cannot be reached at all (each
+        posture on its own). In the ordered check each posture's HipYawPitch stays within what
+        its motor can reach from the postures before (:func:`hip_yaw_pitch_window`, at the
+        times the phases reach the check points), as the executed kick keeps it: checked pose
+        by pose, HipYawPitch jumped from 0.2 to 0.6 rad between two check points of a Raise
+        (another branch, about as good), which the executed motion could not follow, and the
+        foot met the ball turned a few degrees off (bench kick seed 0, #2 toward +45)."""
         ts = np.linspace(0.0, 1.0, self.spec.planning.path_check_points)
         kick_poses = [plan.sole_on_kick_curve(t) for t in ts]
         # The sole must be flat (up to the kick's tilt limit) only near contact, where its face
@@ -493,49 +532,91 @@ class KickPlanner:
         p = self.spec.planning
         near_contact = np.abs(ts - plan.contact_fraction) <= p.flat_sole_window
         tilts = np.where(near_contact, p.max_sole_tilt_deg, p.max_carry_tilt_deg)
-        plan.kick_check_ts, plan.kick_pelvises = ts, []
-        problem, after_kick, clearance = self._check_poses(plan, kick_poses, pelvis, joints,
-                                                           on_kick_curve=True, max_tilts_deg=tilts)
+        plan.kick_check_ts, plan.kick_pelvises, plan.checked_hip_yaw_pitch = ts, [], {}
+        problem, _, _ = self._check_poses(plan, kick_poses, pelvis, joints, on_kick_curve=True,
+                                          max_tilts_deg=tilts, keep_pelvises=False)
         if problem is not None:
             return f"kick curve: {problem}"
+        times = self._check_times(plan, ts)
+        start = float(joints[HIP_YAW_PITCH])
+        history = [(-1.0, start), (0.0, start)]  # at rest at the Raise's start
         home, first = plan.raise_curve(0.0), plan.sole_on_kick_curve(0.0)[:3, 3]
-        last = plan.sole_on_kick_curve(1.0)[:3, 3]
-        above_home = plan.return_curve(1.0)
-        worst = clearance
         # On its way to the curve's start the foot keeps ball_margin_m from the ball if some
         # route can, else foot_clearance_m: the routes are tried with each in turn.
-        raise_margins = sorted({p.ball_margin_m, p.foot_clearance_m}, reverse=True)
-        for name, start, end, forward, margins in (("raise", home, first, True, raise_margins),
-                                                   ("return", last, above_home, False, [None])):
-            problem = None
-            for margin in margins:
-                for route in self._carry_routes(start, end, plan.ball, plan.kick, plan.support,
-                                                forward):
-                    setattr(plan, f"{name}_curve", route)
-                    poses = [getattr(plan, f"sole_on_{name}_curve")(t) for t in ts]
-                    weights = ([raise_anchor_weight(t, p.raise_anchor_from) for t in ts]
-                               if forward else None)
-                    problem, _, clearance = self._check_poses(
-                        plan, poses, pelvis, joints, on_kick_curve=False, ball_margin_m=margin,
-                        anchor=plan.strike_offset if forward else None, anchor_weights=weights,
-                        miss_m=p.carry_miss_m)
-                    if problem is None:
-                        break
+        problem, history, worst = self._route(plan, "raise", home, first, pelvis, joints,
+                                              times["raise"], history)
+        if problem is not None:
+            return f"raise: {problem}"
+        yaws = []
+        problem, _, clearance = self._check_poses(
+            plan, kick_poses, pelvis, joints, on_kick_curve=True, max_tilts_deg=tilts,
+            yaw_times=times["kick"], yaw_history=history, hip_yaw_pitches=yaws)
+        if problem is not None:
+            return f"kick curve (from the raise's end): {problem}"
+        plan.checked_hip_yaw_pitch["kick"] = np.array(yaws)
+        worst = min(worst, clearance)
+        last, above_home = plan.sole_on_kick_curve(1.0)[:3, 3], plan.return_curve(1.0)
+        problem, _, clearance = self._route(plan, "return", last, above_home, pelvis, joints,
+                                            times["return"], history)
+        if problem is not None:
+            return f"return: {problem}"
+        plan.check_margin_m = float(min(worst, clearance))
+        return None
+
+    def _check_times(self, plan: KickPlan, ts: np.ndarray) -> dict[str, list[float]]:
+        """When (s from the Raise's start) the Raise, Kick and Return phases reach the curve
+        parameters `ts` (the Kick at Table 1's timing: slowing it for the joints' speeds
+        only gives the motors more time)."""
+        ph = self.spec.phases
+        kick_start = ph.raise_s + ph.raise_hold_s
+        return_start = kick_start + plan.table1.duration_s
+        return {
+            "raise": [ph.raise_s * inverse_time_law("smoothstep", float(t)) for t in ts],
+            "kick": [kick_start + plan.table1.duration_s * plan.kick_timing.fraction_at(float(t))
+                     for t in ts],
+            "return": [return_start + ph.return_s * inverse_time_law("smoothstep", float(t))
+                       for t in ts]}
+
+    def _route(self, plan: KickPlan, name: str, start: np.ndarray, end: np.ndarray,
+               pelvis: np.ndarray, joints: np.ndarray, times: list[float],
+               history: list[tuple[float, float]]
+               ) -> tuple[str | None, list[tuple[float, float]], float]:
+        """The first carry route (raise or return) from `start` to `end` that passes, set on the
+        plan: (problem or None, HipYawPitch history after it, least clearance). The raise keeps
+        ball_margin_m from the ball on some route if it can, else foot_clearance_m."""
+        p = self.spec.planning
+        forward = name == "raise"
+        margins = sorted({p.ball_margin_m, p.foot_clearance_m}, reverse=True) if forward else [None]
+        ts = plan.kick_check_ts
+        problem = None
+        for margin in margins:
+            for route in self._carry_routes(start, end, plan.ball, plan.kick, plan.support,
+                                            forward):
+                setattr(plan, f"{name}_curve", route)
+                poses = [getattr(plan, f"sole_on_{name}_curve")(t) for t in ts]
+                weights = ([raise_anchor_weight(t, p.raise_anchor_from) for t in ts]
+                           if forward else None)
+                yaws, after = [], list(history)
+                problem, _, clearance = self._check_poses(
+                    plan, poses, pelvis, joints, on_kick_curve=False, ball_margin_m=margin,
+                    anchor=plan.strike_offset if forward else None, anchor_weights=weights,
+                    miss_m=p.carry_miss_m, yaw_times=times, yaw_history=after,
+                    hip_yaw_pitches=yaws)
                 if problem is None:
-                    worst = min(worst, clearance)
+                    plan.checked_hip_yaw_pitch[name] = np.array(yaws)
                     if forward:
                         plan.raise_ball_margin_m = float(margin)
-                    break
-            if problem is not None:
-                return f"{name}: {problem}"
-        plan.check_margin_m = float(worst)
-        return None
+                    return None, after, clearance
+        return problem, history, 0.0
 
     def _check_poses(self, plan: KickPlan, poses: list[np.ndarray], pelvis: np.ndarray,
                      joints: np.ndarray, on_kick_curve: bool, ball_margin_m: float | None = None,
                      max_tilts_deg: np.ndarray | None = None, anchor: np.ndarray | None = None,
-                     anchor_weights: list[float] | None = None, miss_m: float = 0.0
-                     ) -> tuple[str | None, np.ndarray, float]:
+                     anchor_weights: list[float] | None = None, miss_m: float = 0.0,
+                     hip_yaw_pitches: list[float] | None = None,
+                     yaw_times: list[float] | None = None,
+                     yaw_history: list[tuple[float, float]] | None = None,
+                     keep_pelvises: bool = True) -> tuple[str | None, np.ndarray, float]:
         """(problem or None, the last pelvis, the least clearance) for kicking sole poses: each
         must be reachable with the sole tilted at most its limit (`max_tilts_deg`, one per
         pose; by default the carry limit), clear of the support foot and, with
@@ -543,23 +624,39 @@ class KickPlanner:
         the postures' pelvises are kept in the plan and the striking point is the IK's anchor
         (as it is with `anchor`, each pose weighted by `anchor_weights`: see
         :meth:`KickBody.solve`). The kicking foot may fall short of a pose by up to `miss_m`
-        (the support foot may not): the clearances are those of the sole it reaches."""
+        (the support foot may not): the clearances are those of the sole it reaches. The
+        postures' HipYawPitch values are appended to `hip_yaw_pitches` when given. With
+        `yaw_times` (s, one per pose) and `yaw_history` (see :func:`hip_yaw_pitch_window`,
+        extended here pose by pose) each posture's HipYawPitch is kept within what its motor
+        can reach from the ones before, and at the last value where others do no better.
+        `keep_pelvises` False: a look at the kick curve that does not set its warm starts."""
         p = self.spec.planning
         target = self.com_target(plan.support)
         if max_tilts_deg is None:
             max_tilts_deg = np.full(len(poses), p.max_carry_tilt_deg)
         current, worst = pelvis, np.inf
+        if on_kick_curve and keep_pelvises:
+            plan.kick_pelvises = []
         for k, sole in enumerate(poses):
             max_tilt = math.radians(float(max_tilts_deg[k]))
+            window = hold = None
+            if yaw_times is not None:
+                window = hip_yaw_pitch_window(yaw_history, yaw_times[k], self._yaw_speed,
+                                              p.hip_yaw_pitch_max_acceleration_radps2)
+                hold = yaw_history[-1][1]
             posture = self.body.solve(plan.support, current, sole, joints, target,
                                       p.com_iterations, p.yaw_iterations,
                                       anchor=plan.strike_offset if on_kick_curve else anchor,
                                       give_up_miss_m=p.give_up_miss_m,
                                       anchor_weight=1.0 if anchor_weights is None
-                                      else anchor_weights[k])
+                                      else anchor_weights[k], yaw_window=window, yaw_hold=hold)
             current = posture.pelvis
-            if on_kick_curve:
+            if on_kick_curve and keep_pelvises:
                 plan.kick_pelvises.append(current)
+            if hip_yaw_pitches is not None:
+                hip_yaw_pitches.append(float(posture.legs.hip_yaw_pitch))
+            if yaw_times is not None:
+                yaw_history.append((yaw_times[k], float(posture.legs.hip_yaw_pitch)))
             kick_solution = getattr(posture.legs, plan.kick)
             support_solution = getattr(posture.legs, plan.support)
             if (not support_solution.position_reachable

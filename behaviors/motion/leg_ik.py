@@ -533,14 +533,17 @@ class LegIK:
         return _forward(self._geometry(leg), angles)
 
     def solve(self, leg: str, target: Sequence[float], mode: str = "full",
-              yaw_window: tuple[float, float] | None = None) -> LegSolution:
+              yaw_window: tuple[float, float] | None = None,
+              yaw_hold: float | None = None) -> LegSolution:
         """Six joint angles (rad) putting the `leg`'s ankle frame at `target` (pose12, pelvis
         frame); the nearest solution within limits when it is unreachable (see module doc).
 
         `yaw_window` (position-first only; rad, lo <= hi): HipYawPitch is kept within it
         where the position can be reached so, e.g. within what its motor can turn in one
         cycle from the last posture: two HipYawPitch values can orient the sole about equally
-        well, and a motion solved pose by pose must not jump between them."""
+        well, and a motion solved pose by pose must not jump between them. Within the window
+        HipYawPitch goes downhill from `yaw_hold` (default: the window's middle; e.g. the last
+        posture's value) and stays there where that orients the sole about as well."""
         g = self.geometry.get(leg) or self._geometry(leg)
         t = _checked_pose12(target)
         if mode != "full" and mode != "position-first":
@@ -554,7 +557,7 @@ class LegIK:
                 return solution
         if mode == "full":
             return _nearest_pose(g, t)
-        return _position_first(g, t, self.twist_weight, yaw_window)
+        return _position_first(g, t, self.twist_weight, yaw_window, yaw_hold)
 
     def solve_fixed_hip_yaw_pitch(self, leg: str, target: Sequence[float],
                                   hip_yaw_pitch: float) -> LegSolution:
@@ -569,7 +572,8 @@ class LegIK:
 
     def solve_legs(self, left_target: Sequence[float], right_target: Sequence[float],
                    priority: str = LEFT, mode: str = "full",
-                   yaw_window: tuple[float, float] | None = None) -> LegsSolution:
+                   yaw_window: tuple[float, float] | None = None,
+                   yaw_hold: float | None = None) -> LegsSolution:
         """Both legs with the shared HipYawPitch motor: the `priority` leg is solved fully
         (within `yaw_window`, see :meth:`solve`), the other with HipYawPitch fixed to the
         priority leg's value."""
@@ -577,7 +581,7 @@ class LegIK:
         if priority not in LEGS:
             raise ValueError(f"priority must be 'left' or 'right', got {priority!r}")
         other = RIGHT if priority == LEFT else LEFT
-        first = self.solve(priority, targets[priority], mode, yaw_window)
+        first = self.solve(priority, targets[priority], mode, yaw_window, yaw_hold)
         second = self.solve_fixed_hip_yaw_pitch(other, targets[other], first.angles[0])
         left, right = (first, second) if priority == LEFT else (second, first)
         return LegsSolution(left, right, priority, first.angles[0])
@@ -774,6 +778,12 @@ YAW_GRID_POINTS = 25  # position-first: HipYawPitch values tried before the gold
 YAW_WINDOW_GRID_POINTS = 5  # ... within a yaw window (a cycle's turn: a few degrees)
 # ... which then narrows the bracket of two grid spacings (0.16 rad) to 1e-5 rad
 GOLDEN_SECTION_ITERATIONS = 20
+# Within a yaw window the held value (the last posture's, or the checked plan's) is kept unless
+# the minimum found orients the sole better by more than this (weighted orientation error, rad)
+YAW_HOLD_TOLERANCE_RAD = math.radians(0.25)
+# ... and, where the position is out of reach, unless another HipYawPitch in the window misses
+# by this much less (m)
+YAW_HOLD_MISS_M = 0.001
 FAR_COST = 1e-4  # m^2: full-mode cost above which the grid seeds are tried as well
 NEWTON_COST = 1e-4  # m^2: above it, the residuals' curvature matters (|r| > 1 cm)
 
@@ -1062,11 +1072,14 @@ def _golden_section(f, lo: float, hi: float, iterations: int = GOLDEN_SECTION_IT
 
 
 def _position_first(g: LegGeometry, t: Sequence[float], twist_weight: float = 1.0,
-                    yaw_window: tuple[float, float] | None = None) -> LegSolution:
+                    yaw_window: tuple[float, float] | None = None,
+                    yaw_hold: float | None = None) -> LegSolution:
     """Position-first mode: the exact position when it is reachable, HipYawPitch searched for
-    the best orientation (within `yaw_window` if given and the position is reachable there);
-    else the nearest position, and among the hip angles that reach it the one with the best
-    orientation; the ankle joints always give the best orientation they can."""
+    the best orientation; else the nearest position, and among the hip angles that reach it
+    the one with the best orientation; the ankle joints always give the best orientation they
+    can. With `yaw_window`: HipYawPitch within it, at the orientation minimum downhill from
+    `yaw_hold` (:func:`_local_exact_position_yaw`, :func:`_held_yaw`), or where the position
+    cannot be reached within it, the nearest (:func:`_nearest_within_window`)."""
     work = _safe_target(g, t)
     lo, hi = g.lower[0], g.upper[0]
     points = YAW_GRID_POINTS
@@ -1075,21 +1088,17 @@ def _position_first(g: LegGeometry, t: Sequence[float], twist_weight: float = 1.
         hi = max(min(yaw_window[1], g.upper[0]), lo)
         points = YAW_WINDOW_GRID_POINTS
     yaws = np.linspace(lo, hi, points).tolist()
+    spacing = max(yaws[1] - yaws[0], 1e-9)
+    if yaw_window is not None:
+        last = 0.5 * (lo + hi) if yaw_hold is None else min(max(float(yaw_hold), lo), hi)
+        error, q = _local_exact_position_yaw(g, work, yaws, last, spacing, twist_weight)
+        if q is not None:
+            return _solution(g, t, _held_yaw(g, work, last, error, q, twist_weight))
+        return _nearest_within_window(g, t, work, (lo, hi), last)
     analytic_yaw = _analytic(g, work, 1.0)[0]
     if lo <= analytic_yaw <= hi:
         yaws.append(analytic_yaw)
-    _, q = _best_exact_position_yaw(g, work, yaws, max(yaws[1] - yaws[0], 1e-9), twist_weight,
-                                    (lo, hi))
-    if q is None and yaw_window is not None:
-        # Not reachable exactly within the window: the answer without it if its HipYawPitch
-        # is inside, else the best with HipYawPitch at the window's edge nearer to it. The
-        # next window moves on by a cycle's turn, so HipYawPitch goes to a solution outside
-        # at its motor's speed instead of jumping there.
-        free = _position_first(g, t, twist_weight)
-        if lo <= free.angles[0] <= hi:
-            return free
-        edge = lo if free.angles[0] < lo else hi
-        return _solution(g, t, _fixed_yaw_solution(g, work, edge).angles)
+    _, q = _best_exact_position_yaw(g, work, yaws, spacing, twist_weight)
     if q is None:
         start = _clipped(g, _analytic(g, work, 1.0))
         nearest = _clipped(g, _nearest_position_angles(g, work, start))
@@ -1102,6 +1111,70 @@ def _position_first(g: LegGeometry, t: Sequence[float], twist_weight: float = 1.
         if q is None:
             q = _with_best_ankle(g, work, nearest, normal_only=False)
     return _solution(g, t, q)
+
+
+def _local_exact_position_yaw(g: LegGeometry, t, yaws: list[float], last: float,
+                              spacing: float, twist_weight: float):
+    """(orientation error, angles) of the exact-position solution at the orientation
+    minimum that HipYawPitch reaches going downhill from `last` over the grid `yaws` (the
+    window's), refined by golden section within `spacing`; (inf, None) if no grid value
+    reaches the position exactly. Not the window's best: where the leg works at a joint limit
+    the error has two minima about as deep, which one is deeper changed with a tenth of a
+    degree of pelvis turn, and the best in the window went from one edge to the other every
+    cycle (bench kick seed 0, #3 toward -45); downhill from the last value it stays in its
+    valley, and follows it at the motor's speed when the valley moves or vanishes."""
+    errors = [_orientation_error_for_yaw(g, t, yaw, twist_weight=twist_weight)[0] for yaw in yaws]
+    if not any(math.isfinite(e) for e in errors):
+        return math.inf, None
+    k = min(range(len(yaws)), key=lambda i: abs(yaws[i] - last))
+    if not math.isfinite(errors[k]):
+        k = min((i for i in range(len(yaws)) if math.isfinite(errors[i])),
+                key=lambda i: abs(yaws[i] - last))
+    while True:
+        neighbours = [i for i in (k - 1, k + 1) if 0 <= i < len(yaws) and errors[i] < errors[k]]
+        if not neighbours:
+            break
+        k = min(neighbours, key=lambda i: errors[i])
+    lo, hi = max(yaws[0], yaws[k] - spacing), min(yaws[-1], yaws[k] + spacing)
+    yaw, _ = _golden_section(
+        lambda y: _orientation_error_for_yaw(g, t, y, False, twist_weight)[0], lo, hi)
+    return min(_orientation_error_for_yaw(g, t, yaw, twist_weight=twist_weight),
+               _orientation_error_for_yaw(g, t, yaws[k], twist_weight=twist_weight),
+               key=lambda c: c[0])
+
+
+def _nearest_within_window(g: LegGeometry, t, work, window: tuple[float, float],
+                           last: float) -> LegSolution:
+    """Out of reach within the window: the nearest position over HipYawPitch values across
+    it, the one nearest the last value (the window's middle) unless another misses by
+    YAW_HOLD_MISS_M less. The nearest answer without the window has two branches that miss
+    about equally (HipYawPitch -0.09 and 0.59 rad for a raise's end 1 cm out of reach), and
+    taking the window's edge nearer to it flipped from edge to edge as the pelvis turned by
+    a tenth of a degree: the held foot's HipYawPitch was sent 4.8 deg back and forth every
+    cycle (bench kick seed 0, #3 toward -45)."""
+    yaws = sorted(np.linspace(window[0], window[1], YAW_WINDOW_GRID_POINTS).tolist() + [last],
+                  key=lambda y: abs(y - last))
+    best = None
+    for yaw in yaws:
+        if not window[0] <= yaw <= window[1]:
+            continue
+        solution = _solution(g, t, _fixed_yaw_solution(g, work, yaw).angles)
+        if best is None or solution.position_error_m < best.position_error_m - YAW_HOLD_MISS_M:
+            best = solution
+    return best
+
+
+def _held_yaw(g: LegGeometry, t, last: float, best_error: float, best_q, twist_weight: float):
+    """The angles with HipYawPitch kept at `last` (the window's middle: the last posture's
+    value) when they orient the sole within YAW_HOLD_TOLERANCE_RAD of the best in the window,
+    else `best_q`. Where the leg works at a joint limit the orientation error is nearly flat
+    in HipYawPitch, the best found within each window lay at its far edge, and the motor was
+    sent a full cycle's turn back and forth every cycle (the held foot at a kick curve's
+    start, bench kick seed 0, #3 toward -45): the support sole spun on the ground."""
+    if not g.lower[0] <= last <= g.upper[0]:
+        return best_q
+    error, q = _orientation_error_for_yaw(g, t, last, twist_weight=twist_weight)
+    return q if q is not None and error <= best_error + YAW_HOLD_TOLERANCE_RAD else best_q
 
 
 def _best_exact_position_yaw(g: LegGeometry, t, yaws: Sequence[float], spacing: float,
