@@ -94,9 +94,10 @@ stability:
   ankle_damping_s: 0.03
 
 planning:
-  # An executed kick changes HipYawPitch's speed by at most this (rad/s^2): the IK keeps it
-  # within what that allows from the last two postures where it can (behaviors/kick/
-  # omni_kick.py). The Raise's turn needs up to about 30; the leg's swing about the yaw
+  # A kick changes HipYawPitch's speed by at most this (rad/s^2): the IK keeps it within
+  # what that allows from the last two postures where it can, cycle by cycle in the executed
+  # kick (behaviors/kick/omni_kick.py) and point by point in the planner's check (planner.py).
+  # The Raise's turn needs up to about 30; the leg's swing about the yaw
   # axis turns the robot on its support sole, which spun where HipYawPitch went a full
   # motor turn per cycle back and forth (about 400).
   hip_yaw_pitch_max_acceleration_radps2: 60.0

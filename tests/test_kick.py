@@ -814,6 +814,13 @@ def test_the_pelvis_turn_brackets_a_residual_that_half_steps_cannot_settle():
     for _ in range(6):
         turn.step(residual(turn.total))
     assert turn.total == pytest.approx(root, abs=1e-9)
+    # the root moves on a little every iteration (the pelvis also moves for the CoM): the
+    # turn follows it instead of holding on to an end of an old bracket
+    roots = [0.1, 0.09, 0.085, 0.083, 0.082, 0.0815, 0.0813, 0.0812]
+    turn = PelvisTurn()
+    for root in roots:
+        turn.step(4.0 * (turn.total - root))
+    assert abs(4.0 * (turn.total - roots[-1])) < 2e-3
 
 
 def test_the_foot_turns_smoothly_in_time_within_its_window(spec):
@@ -864,3 +871,26 @@ def test_the_planner_checks_a_hip_yaw_pitch_its_motor_can_follow(lean, spec):
     speed = planner.body.model.max_velocity[HIP_YAW_PITCH]
     assert np.all(np.abs(np.diff(yaws)) <= speed * np.diff(t) + 1e-9)
     assert np.ptp(plan.checked_hip_yaw_pitch["raise"]) > 0.2  # the foot does turn
+
+
+def test_the_pelvis_turn_settles_the_support_legs_yaw_along_a_cross_kick(lean, spec):
+    """The support leg's yaw residual is what the pelvis turn removes: left over, the support
+    foot is asked to twist on the ground. Along a cross kick's raise, kick and return (each
+    pose solved from the Lean's pelvis) it is within 0.3 deg; keeping an old bracket's end
+    while the CoM shift moved the root left up to 0.9 deg."""
+    planner, posture, home = lean
+    ball = np.array([home[0, 3] + 0.16, home[1, 3] + 0.06, BALL_RADIUS])
+    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(60.0),
+                        table1_for(spec, 60.0))
+    assert not isinstance(plan, Refusal), plan
+    p = spec.planning
+    worst = 0.0
+    for t in np.linspace(0.0, 1.0, 29):
+        for sole, anchor in ((plan.sole_on_raise_curve(t), None),
+                             (plan.sole_on_kick_curve(t), plan.strike_offset),
+                             (plan.sole_on_return_curve(t), None)):
+            solved = planner.body.solve("left", posture.pelvis, sole, posture.joints,
+                                        planner.com_target("left"), p.com_iterations,
+                                        p.yaw_iterations, anchor=anchor)
+            worst = max(worst, abs(solved.legs.left.yaw_error_rad))
+    assert math.degrees(worst) < 0.3

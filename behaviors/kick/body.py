@@ -102,7 +102,10 @@ def hip_yaw_pitch_window(history: list[tuple[float, float]], time_s: float,
     ahead = angle + speed * dt
     change = max_acceleration * dt * dt
     lo, hi = max(angle - turn, ahead - change), min(angle + turn, ahead + change)
-    return (lo, hi) if lo <= hi else (ahead, ahead)
+    if lo > hi:  # going on at the last speed is out of the speed limit: as near to it as allowed
+        ahead = min(max(ahead, angle - turn), angle + turn)
+        return ahead, ahead
+    return lo, hi
 
 
 class PelvisTurn:
@@ -113,27 +116,24 @@ class PelvisTurn:
     kicking leg works at a joint limit its HipYawPitch answers a small turn with a large
     change, and the half steps went back and forth across the root (HipYawPitch 0.27 and 0.41
     rad on alternate iterations, the last one deciding which was sent: bench kick seed 0, #3
-    toward -45, a held foot whose target turned by 4.8 deg every cycle). Once the residual has
-    changed sign the root is bracketed, and a half step that would leave the bracket is
-    replaced by the secant's (regula falsi) point."""
+    toward -45, a held foot whose target turned by 4.8 deg every cycle). When the last two
+    residuals have opposite signs the next turn is the secant's through them instead. Only
+    the last two: the pelvis also moves for the CoM between iterations, and a bracket kept
+    from earlier ones (regula falsi) stalled on an end that no longer held, leaving up to
+    0.9 deg of residual where the half steps converge."""
 
     def __init__(self) -> None:
         self.total = 0.0  # turned so far (rad)
-        self._low: tuple[float, float] | None = None   # (total, residual) with residual < 0
-        self._high: tuple[float, float] | None = None  # ... with residual > 0
+        self._last: tuple[float, float] | None = None  # (total, residual) of the last step
 
     def step(self, residual: float) -> float:
         """The next turn (rad) after the residual (rad) at the current total."""
-        point = (self.total, residual)
-        if residual < 0.0:
-            self._low = point
-        elif residual > 0.0:
-            self._high = point
         target = self.total - YAW_STEP * residual
-        if self._low is not None and self._high is not None:
-            (a, ra), (b, rb) = self._low, self._high
-            if not min(a, b) < target < max(a, b):  # the half step leaves the bracket
-                target = a - ra * (b - a) / (rb - ra)
+        if self._last is not None:
+            before, residual_before = self._last
+            if residual * residual_before < 0.0:
+                target = self.total - residual * (self.total - before) / (residual - residual_before)
+        self._last = (self.total, residual)
         turn, self.total = target - self.total, target
         return turn
 
@@ -211,7 +211,8 @@ class KickBody:
             anchor = ankle_point + anchor_weight * (np.asarray(anchor, float) - ankle_point)
         anchor_target = None if anchor is None else (kick_sole @ np.append(anchor, 1.0))[:3]
         joints = base_joints.copy()
-        iterations = max(com_iterations if com_target is not None else 1, yaw_iterations)
+        # one more solve than CoM corrections: the pelvis returned is the one last solved with
+        iterations = max(com_iterations + 1 if com_target is not None else 1, yaw_iterations)
         turn = PelvisTurn()
         for k in range(iterations):
             legs = self._solve_legs(support, pelvis, support_ankle, kick_ankle, yaw_window,
@@ -226,6 +227,8 @@ class KickBody:
                          else np.zeros(2))
             if abs(residual) < YAW_TOLERANCE_RAD and np.linalg.norm(com_error) < COM_TOLERANCE_M:
                 break
+            if k == iterations - 1:
+                break  # the pelvis returned is the one the joints were solved with
             if k < yaw_iterations:
                 pelvis[:3, :3] = pelvis[:3, :3] @ rot_z(turn.step(residual))
             if k < com_iterations:

@@ -57,7 +57,7 @@ class KickLog:
     planned_strike: list[tuple[float, np.ndarray]] = field(default_factory=list)  # (t, S frame)
     plan: KickPlan | None = None
     touchdown_s: float | None = None  # when the foot met the ground early in UnRaise
-    # cycles whose posture had HipYawPitch held at what its motor can turn in a cycle
+    # cycles whose posture had HipYawPitch at an edge of its window (what its motor can reach)
     hip_yaw_pitch_held: int = 0
 
 

@@ -565,8 +565,11 @@ class KickPlanner:
 
     def _check_times(self, plan: KickPlan, ts: np.ndarray) -> dict[str, list[float]]:
         """When (s from the Raise's start) the Raise, Kick and Return phases reach the curve
-        parameters `ts` (the Kick at Table 1's timing: slowing it for the joints' speeds
-        only gives the motors more time)."""
+        parameters `ts`, the Kick at Table 1's timing. The check comes before the Kick phase is
+        slowed for the joints' speeds (:meth:`_fit_to_joint_speeds`, 0.25 to 0.29 s for the
+        forward kick), so the Kick's end and the Return are checked up to tens of ms earlier
+        than they run; replayed cycle by cycle, the executed HipYawPitch stayed within 0.02 rad
+        of the checked values."""
         ph = self.spec.phases
         kick_start = ph.raise_s + ph.raise_hold_s
         return_start = kick_start + plan.table1.duration_s
@@ -643,7 +646,7 @@ class KickPlanner:
             if yaw_times is not None:
                 window = hip_yaw_pitch_window(yaw_history, yaw_times[k], self._yaw_speed,
                                               p.hip_yaw_pitch_max_acceleration_radps2)
-                hold = yaw_history[-1][1]
+                hold = yaw_history[-1][1] if yaw_history else None
             posture = self.body.solve(plan.support, current, sole, joints, target,
                                       p.com_iterations, p.yaw_iterations,
                                       anchor=plan.strike_offset if on_kick_curve else anchor,

@@ -1146,8 +1146,8 @@ def _local_exact_position_yaw(g: LegGeometry, t, yaws: list[float], last: float,
 def _nearest_within_window(g: LegGeometry, t, work, window: tuple[float, float],
                            last: float) -> LegSolution:
     """Out of reach within the window: the nearest position over HipYawPitch values across
-    it, the one nearest the last value (the window's middle) unless another misses by
-    YAW_HOLD_MISS_M less. The nearest answer without the window has two branches that miss
+    it, the one nearest the held value `last` (`yaw_hold`: the last posture's, or the checked
+    plan's; by default the window's middle) unless another misses by YAW_HOLD_MISS_M less. The nearest answer without the window has two branches that miss
     about equally (HipYawPitch -0.09 and 0.59 rad for a raise's end 1 cm out of reach), and
     taking the window's edge nearer to it flipped from edge to edge as the pelvis turned by
     a tenth of a degree: the held foot's HipYawPitch was sent 4.8 deg back and forth every
@@ -1165,9 +1165,9 @@ def _nearest_within_window(g: LegGeometry, t, work, window: tuple[float, float],
 
 
 def _held_yaw(g: LegGeometry, t, last: float, best_error: float, best_q, twist_weight: float):
-    """The angles with HipYawPitch kept at `last` (the window's middle: the last posture's
-    value) when they orient the sole within YAW_HOLD_TOLERANCE_RAD of the best in the window,
-    else `best_q`. Where the leg works at a joint limit the orientation error is nearly flat
+    """The angles with HipYawPitch kept at the held value `last` (`yaw_hold`) when they
+    orient the sole within YAW_HOLD_TOLERANCE_RAD of the minimum found in the window, else
+    `best_q`. Where the leg works at a joint limit the orientation error is nearly flat
     in HipYawPitch, the best found within each window lay at its far edge, and the motor was
     sent a full cycle's turn back and forth every cycle (the held foot at a kick curve's
     start, bench kick seed 0, #3 toward -45): the support sole spun on the ground."""
