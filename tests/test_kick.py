@@ -302,6 +302,31 @@ def test_a_forward_kick_in_the_simulator_from_noisy_perception():
     assert abs(result["error_deg"]) < 3.0
     assert result["distance_m"] > 0.8
     assert result["contact_time_s"] < 1.5
+    assert abs(result["support_slip_deg"]) < 3.0 and result["support_slip_mm"] < 10.0
+
+
+def test_the_support_slip_is_the_support_soles_move_from_the_lean_to_the_kicks_end():
+    """The support sole's slide (mm) and turn (deg) between the Lean's start and the Return's
+    start, read from the sole poses the trial records; the kicking sole's moves do not count,
+    and a kick that never reached the Return has none."""
+    from types import SimpleNamespace
+
+    from sim.kick_trial import _support_slip
+
+    soles = []
+    for k in range(100):  # 20 ms cycles; the right sole kicks, the left supports
+        t = 0.02 * k
+        spin = math.radians(4.0) if t >= 1.2 else 0.0  # the support sole turns at 1.2 s
+        left = np.array([0.0, 0.05 + (0.003 if t >= 1.2 else 0.0), spin])
+        right = np.array([0.1 * t, -0.05, math.radians(30.0) * t])
+        soles.append((t, left, right))
+    log = SimpleNamespace(plan=SimpleNamespace(support="left"),
+                          phases=[(0.5, "Lean"), (1.0, "Raise"), (1.3, "Kick"), (1.5, "Return")])
+    slip = _support_slip(soles, log)
+    assert slip["support_slip_deg"] == pytest.approx(4.0, abs=1e-6)
+    assert slip["support_slip_mm"] == pytest.approx(3.0, abs=1e-6)
+    log.phases = log.phases[:3]  # aborted before the Return
+    assert _support_slip(soles, log) == {"support_slip_mm": None, "support_slip_deg": None}
 
 
 @pytest.mark.slow
