@@ -26,6 +26,7 @@ from behaviors.motion.robot_model import RobotModel
 from configs.robot_geometry import load_body, load_figures, sole_polygon
 
 SIDES = ("left", "right")
+HIP_YAW_PITCH = JOINT_INDEX["LHipYawPitch"]  # the one motor both legs' HipYawPitch share
 YAW_STEP = 0.5
 YAW_TOLERANCE_RAD = 1e-3
 COM_TOLERANCE_M = 2e-4
@@ -120,7 +121,7 @@ class PelvisTurn:
     residuals have opposite signs the next turn is the secant's through them instead. Only
     the last two: the pelvis also moves for the CoM between iterations, and a bracket kept
     from earlier ones (regula falsi) stalled on an end that no longer held, leaving up to
-    0.9 deg of residual where the half steps converge."""
+    0.5 deg of residual along a cross kick's path where the half steps converge."""
 
     def __init__(self) -> None:
         self.total = 0.0  # turned so far (rad)

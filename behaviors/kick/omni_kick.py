@@ -18,8 +18,8 @@ import numpy as np
 
 from agent.interface import JOINT_INDEX
 from behaviors.base import Behavior
-from behaviors.kick.body import (KickBody, Posture, blend_poses, hip_yaw_pitch_window, other, rot_z,
-                                 transform, yaw_of)
+from behaviors.kick.body import (HIP_YAW_PITCH, KickBody, Posture, blend_poses,
+                                 hip_yaw_pitch_window, other, rot_z, transform, yaw_of)
 from behaviors.kick.phases import (SINGLE_SUPPORT, Phase, inverse_time_law, next_phase,
                                    time_law)
 from behaviors.kick.planner import KickPlan, KickPlanner, Refusal, raise_anchor_weight
@@ -40,9 +40,6 @@ def stability_limits(spec: KickSpec) -> StabilityLimits:
     return StabilityLimits(s.required_margin_m, s.release_margin_m, math.radians(s.arm_step_deg),
                            math.radians(s.arm_max_deg), math.radians(s.tilt_step_deg),
                            math.radians(s.tilt_max_deg), s.release_fraction)
-
-
-HIP_YAW_PITCH = JOINT_INDEX["LHipYawPitch"]  # the one motor both legs' HipYawPitch share
 
 
 @dataclass

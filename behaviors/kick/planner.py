@@ -17,17 +17,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from agent.interface import JOINT_INDEX
-from behaviors.kick.body import (KickBody, blend_poses, hip_yaw_pitch_window, other, rot_z,
-                                 transform)
+from behaviors.kick.body import (HIP_YAW_PITCH, KickBody, blend_poses, hip_yaw_pitch_window,
+                                 other, rot_z, transform)
 from behaviors.kick.phases import inverse_time_law, time_law
 from behaviors.motion.bezier import DEGREES, BezierCurve, CompositePath
 from behaviors.motion.leg_ik import POSITION_TOLERANCE_M
 from behaviors.motion.stability import convex_hull, polygon_margin
 from configs.kick_schema import KickSpec, Table1
-
-
-HIP_YAW_PITCH = JOINT_INDEX["LHipYawPitch"]  # the one motor both legs' HipYawPitch share
 
 
 @dataclass(frozen=True)
