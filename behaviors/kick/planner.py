@@ -543,13 +543,13 @@ class KickPlanner:
                                               times["raise"], history)
         if problem is not None:
             return f"raise: {problem}"
-        yaws = []
+        before = len(history)
         problem, _, clearance = self._check_poses(
             plan, kick_poses, pelvis, joints, on_kick_curve=True, max_tilts_deg=tilts,
-            yaw_times=times["kick"], yaw_history=history, hip_yaw_pitches=yaws)
+            yaw_times=times["kick"], yaw_history=history)
         if problem is not None:
             return f"kick curve (from the raise's end): {problem}"
-        plan.checked_hip_yaw_pitch["kick"] = np.array(yaws)
+        plan.checked_hip_yaw_pitch["kick"] = np.array([yaw for _, yaw in history[before:]])
         worst = min(worst, clearance)
         last, above_home = plan.sole_on_kick_curve(1.0)[:3, 3], plan.return_curve(1.0)
         problem, _, clearance = self._route(plan, "return", last, above_home, pelvis, joints,
@@ -595,14 +595,14 @@ class KickPlanner:
                 poses = [getattr(plan, f"sole_on_{name}_curve")(t) for t in ts]
                 weights = ([raise_anchor_weight(t, p.raise_anchor_from) for t in ts]
                            if forward else None)
-                yaws, after = [], list(history)
+                after = list(history)
                 problem, _, clearance = self._check_poses(
                     plan, poses, pelvis, joints, on_kick_curve=False, ball_margin_m=margin,
                     anchor=plan.strike_offset if forward else None, anchor_weights=weights,
-                    miss_m=p.carry_miss_m, yaw_times=times, yaw_history=after,
-                    hip_yaw_pitches=yaws)
+                    miss_m=p.carry_miss_m, yaw_times=times, yaw_history=after)
                 if problem is None:
-                    plan.checked_hip_yaw_pitch[name] = np.array(yaws)
+                    plan.checked_hip_yaw_pitch[name] = np.array(
+                        [yaw for _, yaw in after[len(history):]])
                     if forward:
                         plan.raise_ball_margin_m = float(margin)
                     return None, after, clearance
@@ -612,7 +612,6 @@ class KickPlanner:
                      joints: np.ndarray, on_kick_curve: bool, ball_margin_m: float | None = None,
                      max_tilts_deg: np.ndarray | None = None, anchor: np.ndarray | None = None,
                      anchor_weights: list[float] | None = None, miss_m: float = 0.0,
-                     hip_yaw_pitches: list[float] | None = None,
                      yaw_times: list[float] | None = None,
                      yaw_history: list[tuple[float, float]] | None = None,
                      keep_pelvises: bool = True) -> tuple[str | None, np.ndarray, float]:
@@ -623,11 +622,11 @@ class KickPlanner:
         the postures' pelvises are kept in the plan and the striking point is the IK's anchor
         (as it is with `anchor`, each pose weighted by `anchor_weights`: see
         :meth:`KickBody.solve`). The kicking foot may fall short of a pose by up to `miss_m`
-        (the support foot may not): the clearances are those of the sole it reaches. The
-        postures' HipYawPitch values are appended to `hip_yaw_pitches` when given. With
-        `yaw_times` (s, one per pose) and `yaw_history` (see :func:`hip_yaw_pitch_window`,
-        extended here pose by pose) each posture's HipYawPitch is kept within what its motor
-        can reach from the ones before, and at the last value where others do no better.
+        (the support foot may not): the clearances are those of the sole it reaches. With
+        `yaw_times` (s, one per pose) and `yaw_history` (see :func:`hip_yaw_pitch_window`;
+        each posture's (time, HipYawPitch) is appended to it) each posture's HipYawPitch is
+        kept within what its motor can reach from the ones before, and at the last value
+        where others do no better.
         `keep_pelvises` False: a look at the kick curve that does not set its warm starts."""
         p = self.spec.planning
         target = self.com_target(plan.support)
@@ -652,8 +651,6 @@ class KickPlanner:
             current = posture.pelvis
             if on_kick_curve and keep_pelvises:
                 plan.kick_pelvises.append(current)
-            if hip_yaw_pitches is not None:
-                hip_yaw_pitches.append(float(posture.legs.hip_yaw_pitch))
             if yaw_times is not None:
                 yaw_history.append((yaw_times[k], float(posture.legs.hip_yaw_pitch)))
             kick_solution = getattr(posture.legs, plan.kick)

@@ -1123,7 +1123,8 @@ def _local_exact_position_yaw(g: LegGeometry, t, yaws: list[float], last: float,
     degree of pelvis turn, and the best in the window went from one edge to the other every
     cycle (bench kick seed 0, #3 toward -45); downhill from the last value it stays in its
     valley, and follows it at the motor's speed when the valley moves or vanishes."""
-    errors = [_orientation_error_for_yaw(g, t, yaw, twist_weight=twist_weight)[0] for yaw in yaws]
+    grid = [_orientation_error_for_yaw(g, t, yaw, twist_weight=twist_weight) for yaw in yaws]
+    errors = [error for error, _ in grid]
     if not any(math.isfinite(e) for e in errors):
         return math.inf, None
     k = min(range(len(yaws)), key=lambda i: abs(yaws[i] - last))
@@ -1138,8 +1139,7 @@ def _local_exact_position_yaw(g: LegGeometry, t, yaws: list[float], last: float,
     lo, hi = max(yaws[0], yaws[k] - spacing), min(yaws[-1], yaws[k] + spacing)
     yaw, _ = _golden_section(
         lambda y: _orientation_error_for_yaw(g, t, y, False, twist_weight)[0], lo, hi)
-    return min(_orientation_error_for_yaw(g, t, yaw, twist_weight=twist_weight),
-               _orientation_error_for_yaw(g, t, yaws[k], twist_weight=twist_weight),
+    return min(_orientation_error_for_yaw(g, t, yaw, twist_weight=twist_weight), grid[k],
                key=lambda c: c[0])
 
 
@@ -1147,11 +1147,11 @@ def _nearest_within_window(g: LegGeometry, t, work, window: tuple[float, float],
                            last: float) -> LegSolution:
     """Out of reach within the window: the nearest position over HipYawPitch values across
     it, the one nearest the held value `last` (`yaw_hold`: the last posture's, or the checked
-    plan's; by default the window's middle) unless another misses by YAW_HOLD_MISS_M less. The nearest answer without the window has two branches that miss
-    about equally (HipYawPitch -0.09 and 0.59 rad for a raise's end 1 cm out of reach), and
-    taking the window's edge nearer to it flipped from edge to edge as the pelvis turned by
-    a tenth of a degree: the held foot's HipYawPitch was sent 4.8 deg back and forth every
-    cycle (bench kick seed 0, #3 toward -45)."""
+    plan's; by default the window's middle) unless another misses by YAW_HOLD_MISS_M less.
+    The nearest answer without the window has two branches that miss about equally
+    (HipYawPitch -0.09 and 0.59 rad for a raise's end 1 cm out of reach), and taking the
+    window's edge nearer to it flipped from edge to edge as the pelvis turned by a tenth of a
+    degree (bench kick seed 0, #3 toward -45)."""
     yaws = sorted(np.linspace(window[0], window[1], YAW_WINDOW_GRID_POINTS).tolist() + [last],
                   key=lambda y: abs(y - last))
     best = None
@@ -1167,12 +1167,9 @@ def _nearest_within_window(g: LegGeometry, t, work, window: tuple[float, float],
 def _held_yaw(g: LegGeometry, t, last: float, best_error: float, best_q, twist_weight: float):
     """The angles with HipYawPitch kept at the held value `last` (`yaw_hold`) when they
     orient the sole within YAW_HOLD_TOLERANCE_RAD of the minimum found in the window, else
-    `best_q`. Where the leg works at a joint limit the orientation error is nearly flat
-    in HipYawPitch, the best found within each window lay at its far edge, and the motor was
-    sent a full cycle's turn back and forth every cycle (the held foot at a kick curve's
-    start, bench kick seed 0, #3 toward -45): the support sole spun on the ground."""
-    if not g.lower[0] <= last <= g.upper[0]:
-        return best_q
+    `best_q` (`last` lies in the window, within the joint's limits). Where the leg works at
+    a joint limit the orientation error is nearly flat in HipYawPitch, and the best found
+    within each window lay at its far edge."""
     error, q = _orientation_error_for_yaw(g, t, last, twist_weight=twist_weight)
     return q if q is not None and error <= best_error + YAW_HOLD_TOLERANCE_RAD else best_q
 
