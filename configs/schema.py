@@ -156,6 +156,8 @@ class PhysicsSpec(Strict):
 
 class MotorSpec(Strict):
     position_gain_per_s: float = Field(gt=0, description="commanded speed per rad of error")
+    target_interpolation: Literal["linear", "step"] = Field(
+        description="how a cycle's target reaches the motors over its physics steps")
 
 
 class SurfaceSpec(Strict):

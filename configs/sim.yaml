@@ -14,6 +14,12 @@ physics:
 # asked for a speed of position_gain_per_s times the position error, clamped to the limit.
 motors:
   position_gain_per_s: 150.0
+  # linear: the target a motor tracks runs from the last cycle's target to the new one over
+  # the cycle's physics steps (the NAO's DCM interpolates between timed commands likewise);
+  # step: the new target at once. With step the motors (time constant 7 ms) reached each
+  # target early in the cycle and stopped: the joints moved in a staircase, and a kicking
+  # foot's speed went 0.35 -> 0.9 m/s and back every cycle (forward kicks, probe at 5 ms).
+  target_interpolation: linear
 
 ground: {lateral_friction: 1.0, restitution: 0.0}
 foot: {lateral_friction: 1.0, restitution: 0.0}

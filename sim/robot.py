@@ -52,7 +52,9 @@ class SimRobot:
                               physicsClientId=client)
         self._index_joints_and_links()
         self._target = np.array(joint_angles, dtype=float)
+        self._previous_target = self._target.copy()
         self._gain = sim.motors.position_gain_per_s
+        self._interpolate = sim.motors.target_interpolation == "linear"
         self._max_torque = np.array([self._limits[n][2] for n in JOINT_NAMES])
         self._max_speed = np.array([self._limits[n][3] for n in JOINT_NAMES])
         self._lower = np.array([self._limits[n][0] for n in JOINT_NAMES])
@@ -120,6 +122,7 @@ class SimRobot:
         self._reset_torso(np.array([position_xy[0], position_xy[1], 1.0 - lowest + 1e-4]),
                           orientation)
         self._target = np.array(joint_angles, dtype=float)
+        self._previous_target = self._target.copy()
         self._prev_velocity = np.zeros(3)
         self._gyro_sum, self._gyro_samples = np.zeros(3), 0
 
@@ -135,7 +138,9 @@ class SimRobot:
     # --- motors ---------------------------------------------------------------------------
 
     def command(self, joint_targets: np.ndarray) -> None:
-        """Set the position targets (rad, JOINT_NAMES order), clipped to the joint limits."""
+        """Set the position targets (rad, JOINT_NAMES order), clipped to the joint limits, for
+        the cycle to come (see :meth:`apply_motors` for how they reach the motors: from the
+        last cycle's target, which :meth:`apply_motors` keeps)."""
         self._target = np.clip(joint_targets, self._lower, self._upper)
 
     @property
@@ -143,13 +148,26 @@ class SimRobot:
         """The motors' current targets (rad, JOINT_NAMES order), after clipping to the limits."""
         return self._target.copy()
 
-    def apply_motors(self) -> None:
+    def apply_motors(self, cycle_share: float) -> None:
         """Drive every motor toward its target for one physics step: a velocity command
         proportional to the position error, clamped to the joint's speed limit, applied with at
-        most the motor's torque (as SimSpark's hinge motors are driven)."""
+        most the motor's torque (as SimSpark's hinge motors are driven).
+
+        `cycle_share` (0..1] is how far into the agent cycle this step ends. With
+        `motors.target_interpolation: linear` the target the motor tracks runs from the last
+        cycle's target to this one's over the cycle, as the NAO's DCM interpolates between
+        timed commands and as a SimSpark agent's per-cycle joint speeds move a joint: with the
+        whole step at once (`step`) the stiff motors reach the target in a few milliseconds
+        and wait, and a kicking foot's speed went 0.35 to 0.9 m/s and back every 20 ms
+        cycle, the speed it met the ball with drawn from that saw by the contact's instant."""
+        target = self._target
+        if self._interpolate:
+            target = self._previous_target + cycle_share * (self._target - self._previous_target)
+            if cycle_share >= 1.0:  # reached: a cycle without a new command holds it
+                self._previous_target = self._target
         states = pb.getJointStates(self.id, self._joint_ids, physicsClientId=self.client)
         angles = np.fromiter((s[0] for s in states), float, len(states))
-        velocity = np.clip(self._gain * (self._target - angles), -self._max_speed, self._max_speed)
+        velocity = np.clip(self._gain * (target - angles), -self._max_speed, self._max_speed)
         pb.setJointMotorControlArray(
             self.id, self._joint_ids, pb.VELOCITY_CONTROL, targetVelocities=velocity.tolist(),
             forces=self._max_torque.tolist(), physicsClientId=self.client)

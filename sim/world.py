@@ -176,10 +176,10 @@ class SimWorld:
 
     def step_cycle(self) -> None:
         """Advance one agent cycle: `steps_per_cycle` physics steps, motors updated each step."""
-        dt = self.sim.physics.time_step_s
-        for k in range(self.sim.physics.steps_per_cycle):
+        dt, steps = self.sim.physics.time_step_s, self.sim.physics.steps_per_cycle
+        for k in range(steps):
             for robot in self.robots:
-                robot.apply_motors()
+                robot.apply_motors((k + 1) / steps)
             pb.stepSimulation(physicsClientId=self.client)
             for robot in self.robots:
                 robot.sample_gyro()

@@ -34,6 +34,48 @@ def test_joints_respect_their_speed_limit(world, stand_angles):
     assert peak > 0.5 * limits[i]
 
 
+@pytest.mark.parametrize("interpolation", ["linear", "step"])
+def test_a_cycle_target_reaches_the_motor_over_the_cycle(spl_field, sim_spec, stand_angles,
+                                                          interpolation):
+    """The world drives the motors with the share of the cycle each physics step ends; with
+    linear interpolation the head is about half way to a new target half way through the cycle
+    (its target is half way: 0.42 measured), with the step nearly there (0.94)."""
+    from sim.nao_urdf import load_body
+    from sim.world import SimWorld
+
+    motors = sim_spec.motors.model_copy(update={"target_interpolation": interpolation})
+    world = SimWorld(spl_field, sim_spec.model_copy(update={"motors": motors}), load_body(), seed=0)
+    try:
+        robot = world.add_robot("blue", 1, (0.0, 0.0), 0.0, stand_angles)
+        i, move = JOINT_INDEX["HeadYaw"], 0.05  # 2.5 rad/s over a cycle: within its limit
+        for _ in range(10):
+            world.step_cycle()
+        start = robot.joint_state()[0][i]
+        targets = robot.joint_targets
+        targets[i] = start + move
+        robot.command(targets)
+        calls, drive = [], robot.apply_motors
+
+        def recorded(share):
+            calls.append((share, robot.joint_state()[0][i]))  # the angle before this step
+            drive(share)
+
+        robot.apply_motors = recorded
+        world.step_cycle()
+        steps = sim_spec.physics.steps_per_cycle
+        assert [share for share, _ in calls] == pytest.approx([(k + 1) / steps for k in range(steps)])
+        half_way = (calls[steps // 2][1] - start) / move
+        if interpolation == "linear":
+            assert 0.3 < half_way < 0.55
+        else:
+            assert half_way > 0.8
+        for _ in range(3):  # no new command: the target is held, not ramped again
+            world.step_cycle()
+        assert robot.joint_state()[0][i] - start == pytest.approx(move, abs=0.003)
+    finally:
+        world.close()
+
+
 def test_targets_are_clipped_to_joint_limits(world, stand_angles):
     robot = world.add_robot("blue", 1, (0.0, 0.0), 0.0, stand_angles)
     targets = stand_angles.copy()

@@ -342,7 +342,8 @@ class BodyFrame:
         the tilt) from cycle to cycle and the kinematic yaw in the long run (a complementary
         filter of gain `yaw_gain` per cycle). In the simulator, walking: 0.7 deg error over
         3 cycles, 2 deg over 0.5 s (kinematic alone: 2.7 and 3.1; gyroscope alone 0.75 and 4.6:
-        it is sampled at the end of each cycle, after the motors' fastest motion)."""
+        it is sampled at the end of each cycle, after the motors' fastest motion; measured while
+        the motors' targets stepped at the cycle's start, configs/sim.yaml)."""
         kinematic = self._motion(previous, current, "kinematic")
         rotation = self._fused if self._fused is not None else current.torso.rotation
         yaw_rate = float(rotation[2] @ np.asarray(gyro, dtype=float))
