@@ -12,7 +12,11 @@ table1:
   hP1: 0.04
   hP2: 0.04
   hP3: 0.05
-  duration_s: 0.25
+  # 1.2 m forward (the power table below). Faster, the joints' speed limits bind around
+  # contact and the distance depends on where the ball lies: 0.25 s went 1.37 m on average with
+  # cell spreads (std) up to 220 mm (bench kick, seeds 0 to 3, before the motors' targets were
+  # interpolated over the cycle, configs/sim.yaml).
+  duration_s: 0.32
   foot_orientation_deg: auto
   strike_shift_m: 0.0   # ours: where on its face the foot strikes (see planning.other_strike_shifts_m)
   # Ours: the sole turns by this much over the kick curve, flat at contact (kick_schema.Table1).
@@ -27,7 +31,11 @@ table1:
   # without offsets: +0.7 at 0 deg, +1.0 at 45, -0.4 at 90; refitted when the Kick phase came
   # to be slowed only where a joint limit binds, whose seed-1 run left +0.43, +0.94 and +0.21);
   # `bench kick` with its default seed 0, and seed 2, are the held-out measurements.
-  aim_offset_deg: 1.1
+  # Refitted (seed 1) when the motors' targets came to be interpolated over the cycle
+  # (configs/sim.yaml): the foot's speed no longer saws within each cycle, and most of the
+  # offsets went (with the offsets before, 1.1 / 1.9 / -0.2 deg at 0 / 45 / 90 deg, the
+  # kicks went 0.74 and 2.02 deg less and 0.21 deg more toward the support foot than asked).
+  aim_offset_deg: 0.35
 
 # Table 1 for other directions (the paper tuned its parameters by hand for each test). The
 # direction is measured from the kicking foot's forward axis toward the support foot (+90: the
@@ -39,8 +47,10 @@ table1:
 table1_by_direction:
   # outward kicks (the outer side, or the front turned outward) are not calibrated: aim_offset 0
   - {inward_deg: -45, aim_offset_deg: 0.0}
-  - {inward_deg: 45, strike_shift_m: 0.0, sole_swing_deg: 0.0, aim_offset_deg: 1.9}
-  - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.14, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: -0.2}
+  - {inward_deg: 45, strike_shift_m: 0.0, sole_swing_deg: 0.0, aim_offset_deg: -0.1}
+  # (duration: 0.14 s scaled with the forward kick's 0.25 -> 0.32 s; 0.14 and 0.22 s were no
+  # steadier: bench kick seed 0, #1 and #2 toward +-90, 10 kicks each, 0.8 to 1.5 m)
+  - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.18, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: 0.0}
 
 curve: cubic            # linear | quadratic | cubic (quadratic uses hP0, hP1 and hP3)
 time_law: smoothstep    # how the curve parameter runs in time during the Kick phase
@@ -189,23 +199,28 @@ planning:
 
 # Kick power: a requested distance picks the Kick phase's duration and the curve lengths by
 # linear interpolation in this table (fitted by `run_agent.py bench kick-power --calibrate`,
-# seed 0, 5 kicks per duration, from position #2 toward 0 deg; refitted after the Kick phase was
-# slowed only where a joint limit binds: the sweep went 1.65/1.56/1.61/1.69/1.28/0.96/0.81/0.46 m
-# at 0.14/0.18/0.22/0.26/0.32/0.40/0.50/0.65 s). Below about 0.26 s the distance no longer grows
-# with a flat sole (the joints' speed limits bind along most of the curve): 1.69 m at most;
-# farther kicks swing the sole (last entry), up to 45 deg from straight ahead.
+# seed 0, 5 kicks per duration, from position #2 toward 0 deg; refitted when the motors'
+# targets came to be interpolated over the cycle (configs/sim.yaml): the sweep went
+# 1.48/1.49/1.43/1.40/1.20/0.87/0.72/0.35 m at 0.14/0.18/0.22/0.26/0.32/0.40/0.50/0.65 s).
+# Below about 0.26 s the distance no longer grows with a flat sole (the joints' speed limits
+# bind along most of the curve): 1.49 m at most; farther kicks swing the sole (last entry),
+# up to 45 deg from straight ahead.
 power:
-  - {distance_m: 0.5, duration_s: 0.635, a: 0.08, b: 0.05}
-  - {distance_m: 1.0, duration_s: 0.39, a: 0.08, b: 0.05}
-  - {distance_m: 1.5, duration_s: 0.288, a: 0.08, b: 0.05}
-  - {distance_m: 1.65, duration_s: 0.26, a: 0.08, b: 0.05}   # set by hand: the sweep's farthest point (1.69 m)
+  - {distance_m: 0.5, duration_s: 0.589, a: 0.08, b: 0.05}
+  - {distance_m: 1.0, duration_s: 0.369, a: 0.08, b: 0.05}
+  - {distance_m: 1.2, duration_s: 0.32, a: 0.08, b: 0.05}
+  - {distance_m: 1.4, duration_s: 0.26, a: 0.08, b: 0.05}
+  - {distance_m: 1.49, duration_s: 0.18, a: 0.08, b: 0.05}   # the sweep's farthest point
   # Farther: the forward kick optimised for distance (`optimize kick --objective distance
   # --budget 384 --seed 0`; `bench kick` #2 forward, 10 trials: 2.84 m, mean rest point
   # -0.5 deg off, no fall; with the Kick phase slowed only where a limit binds, one kick
   # each from (0.15, -0.05) with seeds 0 to 2: 2.85, 2.68, 2.93 m). It swings the sole by
   # 36 deg and strikes lower; that change to Table 1 fades out toward 45 deg.
   # Its aim is not calibrated (aim_offset_deg 0: the offsets of Table 1 were fitted on the flat-sole kick).
-  - {distance_m: 2.8, duration_s: 0.144, a: 0.064, b: 0.06, hP0: 0.036, hP1: 0.025, hP2: 0.037, hP3: 0.07, strike_shift_m: -0.002, sole_swing_deg: 36.0, aim_offset_deg: 0.0}
+  # (duration 0.144 s as optimised; 0.125 since the motors' targets are interpolated over
+  # the cycle: 2.8 m asked from (0.15, -0.05), seeds 0 to 2, 0.144 s went 2.61 / 2.77 / 2.68 m,
+  # 0.125 s 2.81 / 2.91 / 2.73 m, 0.11 s 2.77 / 2.89 / 2.86 m)
+  - {distance_m: 2.8, duration_s: 0.125, a: 0.064, b: 0.06, hP0: 0.036, hP1: 0.025, hP2: 0.037, hP3: 0.07, strike_shift_m: -0.002, sole_swing_deg: 36.0, aim_offset_deg: 0.0}
 
 # Not in the paper: a kick refused from here for where the ball lies (outside the single-support
 # workspace for the direction asked: `behaviors/kick/reposition.py`) is done after a short walk
@@ -263,7 +278,9 @@ reposition:
     min_speed_fraction: 0.5
     hysteresis: 5.0             # once there, the walk stops: the ball estimate sways with the
                                 # pelvis while stepping, and restarts kept the robot stepping
-  attempts: 2
+  # (2 until the motors' targets came to be interpolated over the cycle: then two kicks of
+  # 150 were refused after two walks, bench kick seed 2, #2 toward -45 and #3 toward +45)
+  attempts: 3
   # A kick asked farther than the flat-sole kick goes (the power table) swings the sole; that
   # kick was optimised with the ball at #2 (ahead of the kicking foot), and from a ball 0.2 m
   # ahead between the feet it rolled 1.5 m, not 2.9 m (bench pass, 3 m straight ahead): such
@@ -276,7 +293,7 @@ reposition:
   # kick each, from (0.15, -0.05) 2.94 m, (0.145, -0.045) 2.92, (0.15, -0.06) 2.96, (0.14,
   # -0.05) 2.70, but from the flat kick's spot (0.16, -0.06) 2.30 and (0.175, -0.06) 1.90 m.
   long_kick:
-    beyond_m: 1.65
+    beyond_m: 1.49              # the flat-sole kick's farthest (power; checked on loading)
     within_deg: 10.0
     turn_to_deg: 0.0
     ball_spot: [0.15, -0.05]

@@ -292,6 +292,21 @@ class KickSpec(Strict):
         return self
 
     @model_validator(mode="after")
+    def _long_kick_starts_where_the_flat_kick_ends(self) -> "KickSpec":
+        """Asked between the flat-sole kick's farthest and `long_kick.beyond_m`, a kick would
+        swing its sole (the power table blends toward the swinging entries) from the flat
+        kick's spot, where the swinging kick was not made to go."""
+        long_kick = self.reposition.long_kick
+        flat = [p.distance_m for p in self.power if all(
+            getattr(p, key) is None for key in ("hP0", "hP1", "hP2", "hP3", "strike_shift_m",
+                                                "sole_swing_deg", "aim_offset_deg"))]
+        if long_kick is not None and flat and long_kick.beyond_m > max(flat) + 1e-9:
+            raise ValueError(f"reposition.long_kick.beyond_m: {long_kick.beyond_m:g} m is beyond "
+                             f"the flat-sole kick's farthest power entry ({max(flat):g} m); "
+                             f"expected at most that")
+        return self
+
+    @model_validator(mode="after")
     def _directions_sorted(self) -> "KickSpec":
         directions = [o.inward_deg for o in self.table1_by_direction]
         if directions != sorted(set(directions)) or 0.0 in directions:

@@ -27,6 +27,8 @@ def _describe(error: dict) -> str:
         return f"key '{key}': unknown key"
     if error["type"] == "missing":
         return f"key '{key}': missing (required)"
+    if not error["loc"]:  # a check across keys: its message names them; the input is the file
+        return f"{error['msg'].removeprefix('Value error, ')}"
     return f"key '{key}': {error['msg'].lower()} (got {error.get('input')!r})"
 
 

@@ -51,11 +51,13 @@ ball_play:
   # of the passer (the pass goes 0.2 m back); with 0.2 here the carry won by 3e-4 (bench pass,
   # 3 m at +-90 deg). Passes are preferred.
   dribble_utility: 0.18
-  # A carry rolls about as far as the flat-sole kick goes (1.65 m): the keyframe kick has one
-  # power and its carries roll 2.6 m toward the goal; with 0.8 m the omni team lost 0-4 over
-  # `bench match --half-duration 120` (10 matches), with 1.6 m (and far kicks walked to their
-  # own spot, reposition.long_kick.ball_spot) it drew 1-1.
-  dribble_distance_m: 1.6
+  # A carry rolls about as far as the flat-sole kick goes (1.49 m, configs/kick.yaml power;
+  # 1.65 m until the motors' targets were interpolated over the cycle): the keyframe kick has
+  # one power and its carries roll 2.6 m toward the goal; with 0.8 m the omni team lost 0-4
+  # over `bench match --half-duration 120` (10 matches), with 1.6 m (and far kicks walked to
+  # their own spot, reposition.long_kick.ball_spot) it drew 1-1. Asked farther than the flat
+  # kick, a carry would walk to the far kick's spot first.
+  dribble_distance_m: 1.45
   kick_power_margin: 1.1
   max_kick_distance_m: 2.8        # the power table's farthest (configs/kick.yaml)
 

@@ -437,22 +437,22 @@ def test_bench_kick_trials_use_the_trial_settings_of_the_given_bench_config(tmp_
         KickBenchSpec, BENCH_CONFIG).trial.timeout_s
 
 
-def _plan_at(lean, spec, ball_s, direction_deg):
+def _plan_at(lean, spec, ball_s, direction_deg, distance_m=None):
     planner, posture, home = lean
     plan = planner.plan("left", posture.pelvis, home, posture.joints,
                         np.array([*ball_s, BALL_RADIUS]), math.radians(direction_deg),
-                        table1_for(spec, direction_deg))
+                        table1_for(spec, direction_deg, distance_m))
     assert not isinstance(plan, Refusal), plan
     return planner, posture, plan
 
 
 def test_the_kick_phase_is_slowed_to_the_joints_speed_limits(lean, spec):
-    """Across the body at Table 1's duration the hip and ankle rolls would be asked for more
-    than their 4.2 rad/s; the planner slows the Kick phase until they are not."""
-    planner, posture, plan = _plan_at(lean, spec, (0.16, -0.07), 60.0)
+    """Across the body in a fast kick (1.4 m asked) the hip and ankle rolls would be asked for
+    more than their 4.2 rad/s; the planner slows the Kick phase until they are not."""
+    planner, posture, plan = _plan_at(lean, spec, (0.16, -0.07), 60.0, 1.4)
     limits = spec.planning.joint_speed_fraction * planner.body.model.max_velocity
     assert np.all(planner.kick_joint_speeds(plan, posture.joints) <= 1.02 * limits)
-    asked = table1_for(spec, 60.0).duration_s
+    asked = table1_for(spec, 60.0, 1.4).duration_s
     assert plan.table1.duration_s > 1.2 * asked and any("slowed" in n for n in plan.notes)
     fitted = plan.table1, plan.kick_timing
     plan.table1 = plan.table1.model_copy(update={"duration_s": asked})

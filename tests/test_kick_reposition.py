@@ -100,6 +100,19 @@ def test_unknown_walk_settings_are_a_config_error(tmp_path):
         load(KickSpec, path)
 
 
+def test_the_far_kick_walk_may_not_start_beyond_the_flat_kick(spec, tmp_path):
+    """A far-kick walk that starts past the flat-sole kick's farthest power entry leaves kicks
+    in between swinging the sole from the flat kick's spot: refused on loading, with the key."""
+    flat_top = max(p.distance_m for p in spec.power if p.sole_swing_deg is None)
+    text = (CONFIG_DIR / "kick.yaml").read_text()
+    line = next(l for l in text.splitlines() if l.strip().startswith("beyond_m:"))
+    path = tmp_path / "kick.yaml"
+    path.write_text(text.replace(line, f"    beyond_m: {flat_top + 0.1:.2f}"))
+    with pytest.raises(ConfigError, match=r"kick.yaml: reposition.long_kick.beyond_m"):
+        load(KickSpec, path)
+    assert spec.reposition.long_kick.beyond_m <= flat_top
+
+
 @pytest.mark.parametrize("inward_deg", [0, 22.5, 45, 48.5, 52.5, 55, 60, 67.5, 75, 82.5, 90])
 def test_the_planner_kicks_from_each_ball_spot(spec, stand_angles, inward_deg):
     """Each spot, and the interpolation between them, is inside the single-support workspace

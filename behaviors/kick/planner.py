@@ -455,12 +455,12 @@ class KickPlanner:
         """Slow the Kick phase down where a joint would be asked for more than
         `joint_speed_fraction` of its speed limit, and only there: a servo that cannot keep up
         leaves the foot behind and below its path. Where no joint limits it the foot keeps
-        Table 1's timing, and so it does at contact unless a joint limits it there too (at the
-        default power the ankle does, a little: the forward kick's phase goes from 0.25 to
-        about 0.29 s, the contact speed then set by the ankle's limit). Stretching the whole
-        phase instead made the contact speed hang on the one joint's peak anywhere on the curve:
-        the forward kicks from #1 went 0.94 to 1.70 m. Each step of the phase is lengthened to
-        what its fastest joint needs, taken as the median over `joint_speed_window_s` (a
+        Table 1's timing, and so it does at contact unless a joint limits it there too (at
+        0.25 s the ankle does, a little: the forward kick's phase goes to about 0.29 s, the
+        contact speed then set by the ankle's limit; the default 0.32 s is hardly slowed).
+        Stretching the whole phase instead made the contact speed hang on the one joint's peak
+        anywhere on the curve: the forward kicks from #1 went 0.94 to 1.70 m. Each step of the
+        phase is lengthened to what its fastest joint needs, taken as the median over `joint_speed_window_s` (a
         one-step jump of the IK is caught up by the servo whatever the duration), and the
         slowed stretch widened by that window on either side. None when that is done; what is
         wrong when some part of the curve would have to run more than `max_kick_lengthening`
@@ -562,10 +562,11 @@ class KickPlanner:
     def _check_times(self, plan: KickPlan, ts: np.ndarray) -> dict[str, list[float]]:
         """When (s from the Raise's start) the Raise, Kick and Return phases reach the curve
         parameters `ts`, the Kick at Table 1's timing. The check comes before the Kick phase is
-        slowed for the joints' speeds (:meth:`_fit_to_joint_speeds`, 0.25 to 0.29 s for the
-        forward kick), so the Kick's end and the Return are checked up to tens of ms earlier
+        slowed for the joints' speeds (:meth:`_fit_to_joint_speeds`, 0.25 to 0.29 s for a
+        fast forward kick), so the Kick's end and the Return are checked up to tens of ms earlier
         than they run; replayed cycle by cycle, the executed HipYawPitch stayed within 0.02 rad
-        of the checked values."""
+        of the checked values (measured while the motors' targets stepped at each cycle's start,
+        configs/sim.yaml)."""
         ph = self.spec.phases
         kick_start = ph.raise_s + ph.raise_hold_s
         return_start = kick_start + plan.table1.duration_s
