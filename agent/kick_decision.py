@@ -151,12 +151,19 @@ class KickOnce(KickDecision):
         if not kick.done():
             return
         refused = kick.log.refused
-        walk = None
+        walk, tolerance = None, None
         if refused is not None and self.reposition is not None and self.reposition.enabled \
                 and len(self.walks) < self.reposition.attempts and world.ball.known \
                 and world.ball.speed <= self.reposition.max_ball_speed_mps:
             walk = plan_reposition(self.reposition, world.ball.position, self._direction_now(),
                                    self._kick_foot or self.foot)
+            if walk is None and self.walks and self.reposition.retry_tolerance_m is not None:
+                # the last walk left the ball within its tolerance of a spot whose feasible
+                # area is narrower than that: walk again, closer
+                tolerance = self.reposition.retry_tolerance_m
+                walk = plan_reposition(self.reposition, world.ball.position,
+                                       self._direction_now(), self._kick_foot or self.foot,
+                                       tolerance_m=tolerance)
         if walk is None:
             self.finished = True
             behaviors.request("stand")
@@ -164,7 +171,7 @@ class KickOnce(KickDecision):
         if self.first_refusal is None:
             self.first_refusal = refused
         self._long_walked = False  # this walk goes to the direction's spot: no spot correction
-        self._start_walk(walk, None, world, behaviors)
+        self._start_walk(walk, tolerance, world, behaviors)
 
     def _long_kick_walk(self, world: WorldModel) -> tuple[Reposition, float | None] | None:
         """Before the first request of a kick farther than the flat-sole kick reaches, a walk that

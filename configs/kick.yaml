@@ -281,6 +281,10 @@ reposition:
   # (2 until the motors' targets came to be interpolated over the cycle: then two kicks of
   # 150 were refused after two walks, bench kick seed 2, #2 toward -45 and #3 toward +45)
   attempts: 3
+  # A kick refused after a walk that left the ball within the walk's 2 cm of its spot walked
+  # no more: the feasible area of some spots is narrower (#3 toward -45 refused so after one
+  # walk, bench kick seeds 1 and 3). It walks again, to within this.
+  retry_tolerance_m: 0.01
   # A kick asked farther than the flat-sole kick goes (the power table) swings the sole; that
   # kick was optimised with the ball at #2 (ahead of the kicking foot), and from a ball 0.2 m
   # ahead between the feet it rolled 1.5 m, not 2.9 m (bench pass, 3 m straight ahead): such

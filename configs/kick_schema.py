@@ -247,6 +247,9 @@ class RepositionSpec(Strict):
         default_factory=dict, description="walk_to_pose settings (configs/walk.yaml) that this "
                                           "walk replaces: a kick needs centimetres")
     attempts: int = Field(ge=1, description="walks before the kick gives up")
+    retry_tolerance_m: float | None = Field(default=None, gt=0, description=(
+        "a kick refused after a walk that left the ball within the walk's tolerance of its "
+        "spot walks again to within this (m; None: it gives up)"))
     long_kick: LongKickSpec | None = Field(default=None, description="far kicks walk to their "
                                            "ball spot first (None: never)")
 

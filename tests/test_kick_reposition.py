@@ -236,6 +236,43 @@ def test_a_far_kick_left_off_its_spot_walks_again_keeping_its_heading(spec):
     assert long.beyond_m < nearer and after_one_walk(off, distance_m=nearer) is None
 
 
+def test_a_kick_refused_near_its_spot_walks_again_closer(spec):
+    """A kick refused after a walk that left the ball within the walk's tolerance of its spot
+    walks again with `retry_tolerance_m`, while attempts last; a ball within that is given up."""
+    from types import SimpleNamespace
+
+    from agent.kick_decision import KickOnce
+    from behaviors.kick.reposition import Reposition, ball_spot
+
+    repo = spec.reposition
+    assert repo.retry_tolerance_m < repo.position_tolerance_m
+    spot = ball_spot(repo, 45.0, "right")
+
+    def after_refusal(offset_m, walks=1):
+        decision = KickOnce(45.0, None, "right", 0.4, 0.02, reposition=repo)
+        decision.walks = [Reposition("right", spot, np.zeros(3))] * walks
+        decision._kick_foot, decision._state = "right", "kick"
+        requests = []
+        kick = SimpleNamespace(done=lambda: True, log=SimpleNamespace(refused="out of reach"))
+        behaviors = SimpleNamespace(current_name="kick", current=kick,
+                                    request=lambda name, **kw: requests.append((name, kw)))
+        world = SimpleNamespace(time_s=5.0, ball=SimpleNamespace(
+            known=True, speed=0.0, position=np.array([spot[0] + offset_m, spot[1], 0.042])))
+        decision._after_kick(world, behaviors)
+        return decision, requests
+
+    middle = 0.5 * (repo.retry_tolerance_m + repo.position_tolerance_m)
+    decision, requests = after_refusal(middle)
+    assert not decision.finished and len(decision.walks) == 2
+    (name, arguments), = requests
+    assert name == "walk_to_pose"
+    assert arguments["settings"]["position_tolerance_m"] == repo.retry_tolerance_m
+    decision, requests = after_refusal(0.5 * repo.retry_tolerance_m)
+    assert decision.finished and requests[-1][0] == "stand"
+    decision, _ = after_refusal(middle, walks=repo.attempts)
+    assert decision.finished
+
+
 def test_a_given_spot_is_the_right_foots_and_mirrored_for_the_left(spec):
     ball = np.array([0.20, 0.0])
     for foot, y in (("right", -0.05), ("left", 0.05)):
