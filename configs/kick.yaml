@@ -215,12 +215,14 @@ power:
   # --budget 384 --seed 0`; `bench kick` #2 forward, 10 trials: 2.84 m, mean rest point
   # -0.5 deg off, no fall; with the Kick phase slowed only where a limit binds, one kick
   # each from (0.15, -0.05) with seeds 0 to 2: 2.85, 2.68, 2.93 m). It swings the sole by
-  # 36 deg and strikes lower; that change to Table 1 fades out toward 45 deg.
+  # 35 deg and strikes lower; that change to Table 1 fades out toward 45 deg.
   # Its aim is not calibrated (aim_offset_deg 0: the offsets of Table 1 were fitted on the flat-sole kick).
-  # (duration 0.144 s as optimised; 0.125 since the motors' targets are interpolated over
-  # the cycle: 2.8 m asked from (0.15, -0.05), seeds 0 to 2, 0.144 s went 2.61 / 2.77 / 2.68 m,
-  # 0.125 s 2.81 / 2.91 / 2.73 m, 0.11 s 2.77 / 2.89 / 2.86 m)
-  - {distance_m: 2.8, duration_s: 0.125, a: 0.064, b: 0.06, hP0: 0.036, hP1: 0.025, hP2: 0.037, hP3: 0.07, strike_shift_m: -0.002, sole_swing_deg: 36.0, aim_offset_deg: 0.0}
+  # Optimised again when the motors' targets came to be interpolated over the cycle (the one
+  # before, 0.144 s, went 2.61 / 2.77 / 2.68 m, seeds 0 to 2): `optimize kick --objective
+  # distance --budget 192 --seed 0`, started from it (a copy of this file with it, at 0.125 s,
+  # as table1) with configs/optimize.yaml's sigma0 at 0.1, 240 rollouts; on the 8 common
+  # rollouts of its selection 2.93 m against 2.74 m, errors within 1.2 deg.
+  - {distance_m: 2.9, duration_s: 0.117, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
 
 # Not in the paper: a kick refused from here for where the ball lies (outside the single-support
 # workspace for the direction asked: `behaviors/kick/reposition.py`) is done after a short walk

@@ -59,7 +59,7 @@ ball_play:
   # kick, a carry would walk to the far kick's spot first.
   dribble_distance_m: 1.45
   kick_power_margin: 1.1
-  max_kick_distance_m: 2.8        # the power table's farthest (configs/kick.yaml)
+  max_kick_distance_m: 2.9        # the power table's farthest (configs/kick.yaml)
 
 approach:
   stop_distance_m: 0.17
