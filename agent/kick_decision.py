@@ -157,9 +157,11 @@ class KickOnce(KickDecision):
                 and world.ball.speed <= self.reposition.max_ball_speed_mps:
             walk = plan_reposition(self.reposition, world.ball.position, self._direction_now(),
                                    self._kick_foot or self.foot)
-            if walk is None and self.walks and self.reposition.retry_tolerance_m is not None:
+            if walk is None and self.walks and not self._long_walked \
+                    and self.reposition.retry_tolerance_m is not None:
                 # the last walk left the ball within its tolerance of a spot whose feasible
-                # area is narrower than that: walk again, closer
+                # area is narrower than that: walk again, closer (not after the far kick's
+                # walk: its spot is another, and from this one it goes 0.5 m less far)
                 tolerance = self.reposition.retry_tolerance_m
                 walk = plan_reposition(self.reposition, world.ball.position,
                                        self._direction_now(), self._kick_foot or self.foot,

@@ -170,6 +170,11 @@ class FootBlock(Strict):
     height: float = Field(gt=0)
 
 
+# Table 1 values a power entry may set for the forward kick besides duration_s, a and b.
+POWER_SET_KEYS = ("hP0", "hP1", "hP2", "hP3", "strike_shift_m", "sole_swing_deg",
+                  "aim_offset_deg")
+
+
 class PowerPoint(Strict):
     distance_m: float = Field(gt=0)
     duration_s: float = Field(gt=0)
@@ -184,6 +189,11 @@ class PowerPoint(Strict):
     strike_shift_m: float | None = None
     sole_swing_deg: float | None = Field(default=None, ge=0.0, le=60.0)
     aim_offset_deg: float | None = Field(default=None, ge=-15.0, le=15.0)
+
+    @property
+    def flat(self) -> bool:
+        """An entry of the flat-sole calibration: it sets no Table 1 value but the power's."""
+        return all(getattr(self, key) is None for key in POWER_SET_KEYS)
 
 
 class BallSpot(Strict):
@@ -258,6 +268,15 @@ class RepositionSpec(Strict):
         return self.walk_to_pose.get("position_tolerance_m")
 
     @model_validator(mode="after")
+    def _retry_walks_closer(self) -> "RepositionSpec":
+        walk = self.position_tolerance_m
+        if self.retry_tolerance_m is not None and walk is not None \
+                and self.retry_tolerance_m >= walk:
+            raise ValueError(f"reposition.retry_tolerance_m: {self.retry_tolerance_m:g} m is not "
+                             f"below the walk's position_tolerance_m ({walk:g} m); expected less")
+        return self
+
+    @model_validator(mode="after")
     def _known_walk_settings(self) -> "RepositionSpec":
         from configs.walk_schema import WalkToPoseSpec
 
@@ -300,9 +319,7 @@ class KickSpec(Strict):
         swing its sole (the power table blends toward the swinging entries) from the flat
         kick's spot, where the swinging kick was not made to go."""
         long_kick = self.reposition.long_kick
-        flat = [p.distance_m for p in self.power if all(
-            getattr(p, key) is None for key in ("hP0", "hP1", "hP2", "hP3", "strike_shift_m",
-                                                "sole_swing_deg", "aim_offset_deg"))]
+        flat = [p.distance_m for p in self.power if p.flat]
         if long_kick is not None and flat and long_kick.beyond_m > max(flat) + 1e-9:
             raise ValueError(f"reposition.long_kick.beyond_m: {long_kick.beyond_m:g} m is beyond "
                              f"the flat-sole kick's farthest power entry ({max(flat):g} m); "

@@ -103,7 +103,7 @@ def test_unknown_walk_settings_are_a_config_error(tmp_path):
 def test_the_far_kick_walk_may_not_start_beyond_the_flat_kick(spec, tmp_path):
     """A far-kick walk that starts past the flat-sole kick's farthest power entry leaves kicks
     in between swinging the sole from the flat kick's spot: refused on loading, with the key."""
-    flat_top = max(p.distance_m for p in spec.power if p.sole_swing_deg is None)
+    flat_top = max(p.distance_m for p in spec.power if p.flat)
     text = (CONFIG_DIR / "kick.yaml").read_text()
     line = next(l for l in text.splitlines() if l.strip().startswith("beyond_m:"))
     path = tmp_path / "kick.yaml"
@@ -248,10 +248,11 @@ def test_a_kick_refused_near_its_spot_walks_again_closer(spec):
     assert repo.retry_tolerance_m < repo.position_tolerance_m
     spot = ball_spot(repo, 45.0, "right")
 
-    def after_refusal(offset_m, walks=1):
+    def after_refusal(offset_m, walks=1, long_walked=False):
         decision = KickOnce(45.0, None, "right", 0.4, 0.02, reposition=repo)
         decision.walks = [Reposition("right", spot, np.zeros(3))] * walks
         decision._kick_foot, decision._state = "right", "kick"
+        decision._long_walked = long_walked
         requests = []
         kick = SimpleNamespace(done=lambda: True, log=SimpleNamespace(refused="out of reach"))
         behaviors = SimpleNamespace(current_name="kick", current=kick,
@@ -271,6 +272,10 @@ def test_a_kick_refused_near_its_spot_walks_again_closer(spec):
     assert decision.finished and requests[-1][0] == "stand"
     decision, _ = after_refusal(middle, walks=repo.attempts)
     assert decision.finished
+    decision, _ = after_refusal(middle, long_walked=True)  # the far kick's spot is another
+    assert decision.finished
+    with pytest.raises(ValueError, match="retry_tolerance_m"):
+        repo.model_validate({**repo.model_dump(), "retry_tolerance_m": repo.position_tolerance_m})
 
 
 def test_a_given_spot_is_the_right_foots_and_mirrored_for_the_left(spec):

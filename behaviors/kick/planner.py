@@ -460,9 +460,10 @@ class KickPlanner:
         contact speed then set by the ankle's limit; the default 0.32 s is hardly slowed).
         Stretching the whole phase instead made the contact speed hang on the one joint's peak
         anywhere on the curve: the forward kicks from #1 went 0.94 to 1.70 m. Each step of the
-        phase is lengthened to what its fastest joint needs, taken as the median over `joint_speed_window_s` (a
-        one-step jump of the IK is caught up by the servo whatever the duration), and the
-        slowed stretch widened by that window on either side. None when that is done; what is
+        phase is lengthened to what its fastest joint needs, taken as the median over
+        `joint_speed_window_s` (a one-step jump of the IK is caught up by the servo whatever
+        the duration), and the slowed stretch widened by that window on either side. None
+        when that is done; what is
         wrong when some part of the curve would have to run more than `max_kick_lengthening`
         times slower than asked: then the joints' path jumps there (the IK switches between
         postures), which no timing makes followable, or the duration asked is far too short."""

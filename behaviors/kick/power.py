@@ -17,13 +17,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from configs.kick_schema import KickSpec, PowerPoint, Table1
+from configs.kick_schema import POWER_SET_KEYS, KickSpec, PowerPoint, Table1
 
 NUMERIC = ("a", "b", "hP0", "hP1", "hP2", "hP3", "duration_s", "strike_shift_m", "sole_swing_deg",
            "aim_offset_deg")
 POWER_KEYS = ("duration_s", "a", "b")  # scaled by the forward kick's ratios
-POWER_SET_KEYS = ("hP0", "hP1", "hP2", "hP3", "strike_shift_m", "sole_swing_deg",
-                  "aim_offset_deg")  # changed
 
 
 def table1_for_distance(table1: Table1, power: list[PowerPoint], distance_m: float) -> Table1:
@@ -76,7 +74,7 @@ def _blended_forward(spec: KickSpec, inward_deg: float, distance_m: float) -> di
     whole table's, weighted by forward_weight, and those of the entries that change no other
     Table 1 value (the flat-sole calibration), weighted by the rest."""
     whole = table1_for_distance(spec.table1, spec.power, distance_m)
-    flat_entries = [p for p in spec.power if all(getattr(p, k) is None for k in POWER_SET_KEYS)]
+    flat_entries = [p for p in spec.power if p.flat]
     flat = table1_for_distance(spec.table1, flat_entries, distance_m) if flat_entries else whole
     weight = forward_weight(spec, inward_deg)
     return {key: weight * getattr(whole, key) + (1.0 - weight) * getattr(flat, key)
