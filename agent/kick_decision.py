@@ -161,7 +161,8 @@ class KickOnce(KickDecision):
                     and self.reposition.retry_tolerance_m is not None:
                 # the last walk left the ball within its tolerance of a spot whose feasible
                 # area is narrower than that: walk again, closer (not after the far kick's
-                # walk: its spot is another, and from this one it goes 0.5 m less far)
+                # walk: its spot is another, and from the flat kick's it went 2.3 m, not 2.8,
+                # configs/kick.yaml long_kick)
                 tolerance = self.reposition.retry_tolerance_m
                 walk = plan_reposition(self.reposition, world.ball.position,
                                        self._direction_now(), self._kick_foot or self.foot,

@@ -28,7 +28,7 @@ def _describe(error: dict) -> str:
     if error["type"] == "missing":
         return f"key '{key}': missing (required)"
     if not error["loc"]:  # a check across keys: its message names them; the input is the file
-        return f"{error['msg'].removeprefix('Value error, ')}"
+        return error["msg"].removeprefix("Value error, ")
     return f"key '{key}': {error['msg'].lower()} (got {error.get('input')!r})"
 
 
