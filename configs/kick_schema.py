@@ -320,7 +320,16 @@ class KickSpec(Strict):
         kick's spot, where the swinging kick was not made to go."""
         long_kick = self.reposition.long_kick
         flat = [p.distance_m for p in self.power if p.flat]
-        if long_kick is not None and flat and long_kick.beyond_m > max(flat) + 1e-9:
+        swinging = [p.distance_m for p in self.power if not p.flat]
+        if long_kick is None or not flat:
+            return self
+        if swinging and min(swinging) < max(flat):
+            raise ValueError(f"power: the entry at {min(swinging):g} m sets Table 1 values "
+                             f"({', '.join(POWER_SET_KEYS)}) below the flat-sole entry at "
+                             f"{max(flat):g} m; expected every flat-sole entry (none of those "
+                             f"keys) nearer than every entry that sets them, as the far kick's "
+                             f"walk (reposition.long_kick) begins where the flat kick ends")
+        if long_kick.beyond_m > max(flat) + 1e-9:
             raise ValueError(f"reposition.long_kick.beyond_m: {long_kick.beyond_m:g} m is beyond "
                              f"the flat-sole kick's farthest power entry ({max(flat):g} m); "
                              f"expected at most that")

@@ -113,6 +113,18 @@ def test_the_far_kick_walk_may_not_start_beyond_the_flat_kick(spec, tmp_path):
     assert spec.reposition.long_kick.beyond_m <= flat_top
 
 
+def test_a_swinging_power_entry_below_a_flat_one_is_refused(tmp_path):
+    """An entry that sets Table 1 values (here the sole swing) nearer than a flat-sole entry
+    would put a swinging kick inside the flat kick's range, below the far kick's walk."""
+    text = (CONFIG_DIR / "kick.yaml").read_text()
+    entry = "  - {distance_m: 1.0, duration_s: 0.369, a: 0.08, b: 0.05}"
+    assert entry in text
+    path = tmp_path / "kick.yaml"
+    path.write_text(text.replace(entry, entry[:-1] + ", sole_swing_deg: 10.0}"))
+    with pytest.raises(ConfigError, match=r"kick.yaml: power: the entry at 1 m sets Table 1"):
+        load(KickSpec, path)
+
+
 @pytest.mark.parametrize("inward_deg", [0, 22.5, 45, 48.5, 52.5, 55, 60, 67.5, 75, 82.5, 90])
 def test_the_planner_kicks_from_each_ball_spot(spec, stand_angles, inward_deg):
     """Each spot, and the interpolation between them, is inside the single-support workspace
