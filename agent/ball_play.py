@@ -67,7 +67,9 @@ def shot_option(s: Situation, spec: BallPlaySpec) -> Option | None:
     if not open_points:
         return None
     target = min(open_points, key=lambda p: abs(p[1]))
-    utility = spec.shot_utility * (1.0 - distance / spec.shot_range_m)
+    closed_share = 1.0 - len(open_points) / len(points)
+    utility = (spec.shot_utility - spec.shot_distance_weight * distance
+               - spec.shot_closed_weight * closed_share)
     # kicked hard: past the line
     return Option(SHOT, target, spec.max_kick_distance_m, utility,
                   note=f"{len(open_points)}/{len(points)} of the goal open, {distance:.1f} m")

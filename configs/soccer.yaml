@@ -24,8 +24,16 @@ support:
   hold_while_mate_passes: true
 
 ball_play:
+  # A shot is worth more the nearer the goal and the more of its mouth is open. It fell
+  # linearly to 0 at shot_range_m before: in the default match (seed 0, tree b59c162) no shot
+  # was taken in 6 minutes; a wide open goal 2.6 m away (0.12) lost to the carry (0.18), one
+  # 1.8 m away with 4 of 7 points open (0.41) to a 1.8 m pass 1.1 m forward (0.58). Now:
+  # open 2.6 m away 0.61, 4/7 open 1.8 m away 0.60, 1/7 open 2.6 m away 0.35. The range stays
+  # about the far kick's distance (max_kick_distance_m).
   shot_range_m: 3.0
   shot_utility: 1.0
+  shot_distance_weight: 0.15
+  shot_closed_weight: 0.3
   shot_samples: 7
   shot_post_margin_m: 0.15
   # A teammate 1 m straight ahead of the passer is 0.8 m beyond the ball: with 0.8 here the

@@ -40,8 +40,11 @@ class BallPlaySpec(Strict):
     """The active player's choice: a pass, a shot or carrying the ball forward, by utility."""
 
     shot_range_m: float = Field(gt=0)
-    shot_utility: float = Field(description="a shot from point blank; falls linearly to 0 at "
-                                "shot_range_m")
+    shot_utility: float = Field(description="a shot from point blank at an open goal ...")
+    shot_distance_weight: float = Field(ge=0, description="... minus this per m from the ball "
+                                        "to the goal's middle ...")
+    shot_closed_weight: float = Field(ge=0, description="... minus this times the share of the "
+                                      "goal mouth's sampled points an opponent closes")
     shot_samples: int = Field(ge=2, description="points across the goal mouth tried as targets")
     shot_post_margin_m: float = Field(ge=0)
     pass_min_m: float = Field(gt=0)

@@ -101,6 +101,21 @@ def test_a_shot_needs_range_and_an_open_goal(spec):
     assert shot_option(situation(ball=(3.0, 0.0), opponents=wall), b) is None
 
 
+def test_an_open_goal_in_range_beats_the_carry_and_a_sideways_pass(spec):
+    """At the edge of the range, a wide open goal is shot at rather than carried toward or
+    passed beside; an opponent closing part of the mouth makes the shot worth less."""
+    b = spec.ball_play
+    edge = (4.5 - 0.95 * b.shot_range_m, 0.0)
+    beside = mate(3, (edge[0], 1.5))
+    best, _ = choose(situation(ball=edge, mates=[beside]), b)
+    assert best.kind == SHOT
+    open_goal = shot_option(situation(ball=edge), b)
+    half_closed = shot_option(situation(ball=edge, opponents=[(4.3, 0.4)]), b)
+    assert half_closed is not None and half_closed.utility < open_goal.utility
+    nearer = shot_option(situation(ball=(edge[0] + 1.0, 0.0)), b)
+    assert nearer.utility > open_goal.utility
+
+
 def test_passes_go_forward_to_open_teammates(spec):
     b = spec.ball_play
     forward, back = mate(3, (1.5, 1.0)), mate(4, (-1.5, 0.0))
