@@ -61,6 +61,14 @@ getup:
   # which chains this motion. With the angles as stored here (rounded to 0.1 degree): 19/20 on
   # trial seeds 2000-2019, 20/20 on 3000-3019 (mean 4.5 s); with front_flat for the retries (fourth
   # round) 20/20 on both (4.9 s, 4.5 s); bench walk in the back motion's comment.
+  # Fifth round, when the simulator's motors came to interpolate each cycle's target over the
+  # cycle (configs/sim.yaml motors.target_interpolation; these frames had been evolved against
+  # targets reached at once, and bench walk --seed 0 fell to 36/40, mean 7.6 s): the frog, arms
+  # push, wide squat and squat frames (angles and durations, 36 numbers) by a (1+1) evolution
+  # strategy (steps 2 deg and 0.03 s, one-fifth rule) scoring success within 12 s and time on
+  # ground truth after backward pushes (trial seeds 2500-2511) and forward ones (2000-2005);
+  # 67 candidates, the best 18/18 in 5.55 s on average (10/18, 12.9 s before), kept over the best
+  # of 125 (5.40 s) for doing better on held-out seeds (bench walk in the back motion's comment).
   # The first frame sets every leg and head joint, so that the start does not depend on how the
   # robot landed (after the back roll the hips can be twisted). Angles within the joint limits of
   # shared/reference/nao_h25_v50.json. From a flat prone posture (a failed attempt) this motion
@@ -76,17 +84,17 @@ getup:
     - duration_s: 0.527
       joints_deg: {LElbowRoll: -2.1, LShoulderPitch: 28.8, RElbowRoll: 2.1, RShoulderPitch: 25.4}
     # frog: hips rotated out (HipYawPitch), knees and feet pulled in
-    - duration_s: 0.578
-      joints_deg: {LAnklePitch: -49.4, LHipPitch: -70.3, LHipRoll: 45.2, LHipYawPitch: -65.6, LKneePitch: 82.5, RAnklePitch: -44.6, RHipPitch: -61.7, RHipRoll: -45.0, RHipYawPitch: -65.6, RKneePitch: 88.8}
+    - duration_s: 0.465
+      joints_deg: {LAnklePitch: -46.3, LHipPitch: -76.1, LHipRoll: 43.8, LHipYawPitch: -65.6, LKneePitch: 85.2, RAnklePitch: -45.5, RHipPitch: -63.2, RHipRoll: -43.4, RHipYawPitch: -65.6, RKneePitch: 88.7}
     # arms push
-    - duration_s: 0.285
-      joints_deg: {LShoulderPitch: 55.6, RShoulderPitch: 62.6}
+    - duration_s: 0.234
+      joints_deg: {LShoulderPitch: 57.7, RShoulderPitch: 64.9}
     # feet under the body, hips flexed: a wide squat
-    - duration_s: 0.596
-      joints_deg: {LHipPitch: -88.0, LHipRoll: 41.1, LHipYawPitch: -35.0, LShoulderPitch: 58.9, RHipPitch: -86.9, RHipRoll: -43.6, RHipYawPitch: -44.6, RShoulderPitch: 52.0}
+    - duration_s: 0.503
+      joints_deg: {LHipPitch: -88.0, LHipRoll: 42.8, LHipYawPitch: -37.2, LShoulderPitch: 54.0, RHipPitch: -87.0, RHipRoll: -38.8, RHipYawPitch: -45.6, RShoulderPitch: 47.9}
     # legs in, torso up: the squat
-    - duration_s: 0.110
-      joints_deg: {LAnklePitch: 3.6, LHipPitch: -88.0, LHipRoll: 15.4, LHipYawPitch: -6.4, LKneePitch: 58.5, LShoulderPitch: 60.2, RAnklePitch: -8.9, RHipPitch: -84.7, RHipRoll: -14.9, RHipYawPitch: 6.4, RKneePitch: 66.0, RShoulderPitch: 81.6}
+    - duration_s: 0.107
+      joints_deg: {LAnklePitch: 7.5, LHipPitch: -84.8, LHipRoll: 19.9, LHipYawPitch: -4.4, LKneePitch: 61.0, LShoulderPitch: 64.3, RAnklePitch: -14.1, RHipPitch: -84.9, RHipRoll: -18.5, RHipYawPitch: 9.2, RKneePitch: 61.3, RShoulderPitch: 77.9}
     # stand up
     - duration_s: 1.072
       joints_deg: {HeadPitch: -3.2, LAnklePitch: -32.0, LElbowRoll: -22.2, LElbowYaw: -94.2, LHipPitch: -24.4, LHipRoll: 0.1, LHipYawPitch: 3.3, LKneePitch: 51.6, LShoulderPitch: 99.5, LShoulderRoll: -6.9, RAnklePitch: -22.6, RElbowRoll: 18.7, RElbowYaw: 74.6, RHipPitch: -26.6, RHipRoll: 0.2, RHipYawPitch: -5.2, RKneePitch: 50.0, RShoulderPitch: 95.6, RShoulderRoll: -8.0}
@@ -108,11 +116,17 @@ getup:
   # 3000-3019; 0.25 s + 0.05 s hold and 0.30 s: 39/40; as stored (0.30 s + 0.05 s, 0.30 s): 40/40.
   front_flat:
     # arms out to the sides, elbows nearly straight, legs nearly straight, head and ankle roll reset
-    - duration_s: 0.30
+    - duration_s: 0.3
       hold_s: 0.05
       joints_deg: {HeadYaw: 0.0, HeadPitch: -20.0, LShoulderPitch: 0.0, RShoulderPitch: 0.0, LShoulderRoll: 75.0, RShoulderRoll: -75.0, LElbowYaw: -45.0, RElbowYaw: 45.0, LElbowRoll: -10.0, RElbowRoll: 10.0, LHipYawPitch: 0.0, RHipYawPitch: 0.0, LHipRoll: 0.0, RHipRoll: 0.0, LHipPitch: 0.0, RHipPitch: 0.0, LKneePitch: 30.0, RKneePitch: 30.0, LAnklePitch: 0.0, RAnklePitch: 0.0, LAnkleRoll: 0.0, RAnkleRoll: 0.0}
-    # arms overhead along the ground, elbows nearly straight
-    - duration_s: 0.30
+    # arms still out to the sides, shoulders pitched overhead: the arms sweep along the ground
+    # beside the body before they come in (added in the fifth round of the front motion: with
+    # the roll and the pitch turning together, the right arm stayed under the chest after the
+    # back roll in 4 of 20 back get-ups, bench walk --seed 0, and the lift failed)
+    - duration_s: 0.3
+      joints_deg: {LShoulderPitch: -113.1, RShoulderPitch: -72.7}
+    # arms in over the head, elbows nearly straight
+    - duration_s: 0.3
       joints_deg: {HeadPitch: -15.9, LShoulderPitch: -113.1, RShoulderPitch: -72.7, LShoulderRoll: 18.4, RShoulderRoll: 8.6, LElbowYaw: -43.2, RElbowYaw: 54.0, LElbowRoll: -25.1, RElbowRoll: 28.4, LHipYawPitch: 19.9, RHipYawPitch: 0.7, LHipRoll: -21.7, RHipRoll: -23.6, LHipPitch: -35.8, RHipPitch: 19.5, LKneePitch: 42.2, RKneePitch: 50.3, LAnklePitch: -21.2, RAnklePitch: -30.9}
     # shoulders pitched down with the elbows bending: the chest rises onto the forearms, as after a front fall
     - duration_s: 0.28
@@ -142,6 +156,11 @@ getup:
   # their second attempt, 9.0 s), back 20/20 (6.6 s), overall 40/40 = 1.00, mean 5.6 s, max 9.0 s;
   # --seed 1 (held out): front 20/20 (4.1 s), back 20/20 (6.6 s), overall 1.00, mean 5.3 s. Before
   # the fourth round: 0.90 (5.2 s) and 0.95 (5.1 s). The back alone takes longer than 6 s.
+  # With the motors interpolating each cycle's target (fifth round of the front motion, and
+  # front_flat's arms sweeping out before they come in): --seed 0 36/40, 7.6 s before, now
+  # 40/40, mean 5.37 s (front 4.3 s, back 6.5 s), max 10.3 s; --seed 1 40/40, 5.18 s (3.9 s,
+  # 6.5 s), max 8.9 s; the get-up part of --seed 0 to 3 (160 get-ups; --seed 2's trial seeds
+  # include the 18 it was evolved on): 160/160, mean 5.2 to 5.5 s.
   back:
     # roll, 1/3: right knee to the chest, legs spread and twisted, head turned: wind up
     - duration_s: 0.150

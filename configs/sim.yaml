@@ -19,10 +19,10 @@ motors:
   # step: the new target at once. With step the motors (time constant 7 ms) reached each
   # target early in the cycle and stopped: the joints moved in a staircase, and a kicking
   # foot's speed went 0.35 -> 0.9 m/s and back every cycle (forward kicks, probe at 5 ms).
-  # Retuned for linear: the kick (configs/kick.yaml: timing, aim, power, the far kick). Not
-  # retuned: the walk (bench walk seed 0: as before but sideways, 0.16 m/s against 0.20) and
-  # the get-up, whose keyframes were evolved against the step and now fail more often (36 of
-  # 40 against 40 of 40, and slower: docs/measurements.md).
+  # Retuned for linear: the kick (configs/kick.yaml: timing, aim, power, the far kick) and the
+  # get-up (configs/getup.yaml: evolved against the step, it fell to 36 of 40 get-ups; 40 of 40
+  # again). Not retuned: the walk (bench walk seed 0: as before but sideways, 0.16 m/s
+  # against 0.20).
   target_interpolation: linear
 
 ground: {lateral_friction: 1.0, restitution: 0.0}
