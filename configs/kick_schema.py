@@ -192,7 +192,8 @@ class PowerPoint(Strict):
 
     @property
     def flat(self) -> bool:
-        """An entry of the flat-sole calibration: it sets no Table 1 value but the power's."""
+        """An entry of the flat-sole calibration: it sets no Table 1 value but the power's (a
+        key of POWER_SET_KEYS given, even at 0, makes it a swinging-sole entry)."""
         return all(getattr(self, key) is None for key in POWER_SET_KEYS)
 
 
@@ -320,15 +321,18 @@ class KickSpec(Strict):
         kick's spot, where the swinging kick was not made to go."""
         long_kick = self.reposition.long_kick
         flat = [p.distance_m for p in self.power if p.flat]
-        swinging = [p.distance_m for p in self.power if not p.flat]
         if long_kick is None or not flat:
             return self
-        if swinging and min(swinging) < max(flat):
-            raise ValueError(f"power: the entry at {min(swinging):g} m sets Table 1 values "
-                             f"({', '.join(POWER_SET_KEYS)}) below the flat-sole entry at "
-                             f"{max(flat):g} m; expected every flat-sole entry (none of those "
-                             f"keys) nearer than every entry that sets them, as the far kick's "
-                             f"walk (reposition.long_kick) begins where the flat kick ends")
+        for index, point in enumerate(self.power):
+            if not point.flat and point.distance_m <= max(flat):
+                keys = [key for key in POWER_SET_KEYS if getattr(point, key) is not None]
+                raise ValueError(
+                    f"power[{index}]: the entry at {point.distance_m:g} m sets {', '.join(keys)} "
+                    f"(an entry that sets any of {', '.join(POWER_SET_KEYS)}, even at 0, is "
+                    f"not of the flat-sole calibration) at or below the flat-sole entry at "
+                    f"{max(flat):g} m; expected every flat-sole entry nearer than every other, "
+                    f"as the far kick's walk (reposition.long_kick) begins where the flat "
+                    f"kick ends")
         if long_kick.beyond_m > max(flat) + 1e-9:
             raise ValueError(f"reposition.long_kick.beyond_m: {long_kick.beyond_m:g} m is beyond "
                              f"the flat-sole kick's farthest power entry ({max(flat):g} m); "

@@ -121,7 +121,7 @@ def test_a_swinging_power_entry_below_a_flat_one_is_refused(tmp_path):
     assert entry in text
     path = tmp_path / "kick.yaml"
     path.write_text(text.replace(entry, entry[:-1] + ", sole_swing_deg: 10.0}"))
-    with pytest.raises(ConfigError, match=r"kick.yaml: power: the entry at 1 m sets Table 1"):
+    with pytest.raises(ConfigError, match=r"kick.yaml: power\[1\]: the entry at 1 m sets sole_swing_deg \("):
         load(KickSpec, path)
 
 
