@@ -25,12 +25,16 @@ support:
 
 ball_play:
   # A shot is worth more the nearer the goal and the more of its mouth is open. It fell
-  # linearly to 0 at shot_range_m before: in the default match (seed 0, tree b59c162) no shot
-  # was taken in 6 minutes; a wide open goal 2.6 m away (0.12) lost to the carry (0.18), one
-  # 1.8 m away with 4 of 7 points open (0.41) to a 1.8 m pass 1.1 m forward (0.58). Now:
-  # open 2.6 m away 0.61, 4/7 open 1.8 m away 0.60, 1/7 open 2.6 m away 0.35. The range stays
-  # about the far kick's distance (max_kick_distance_m).
-  shot_range_m: 3.0
+  # linearly to 0 at shot_range_m before: in the default match (seed 0, tree 9ef1e4e) no shot
+  # was taken in 6 minutes; a wide open goal about 2.64 m away (0.12) lost to the carry
+  # (0.18), one about 1.77 m away with 4 of 7 points open (0.41) to a 1.8 m pass 1.1 m
+  # forward (0.58). With the weights below those shots are worth 0.60 and 0.61 (the second
+  # beats that pass by 0.03); a goal 1 of 7 open 2.6 m away 0.35, above the carry. Beyond
+  # the range no shot is considered: 2.7 m, below the farthest kick (max_kick_distance_m,
+  # 2.87 to 2.97 m measured) by the goal's off-centre points (2.77 m to the farthest one
+  # sampled) and some (a shot from 3 m, kicked 2.9 m, stops short). Checked on loading: at
+  # most max_kick_distance_m.
+  shot_range_m: 2.7
   shot_utility: 1.0
   shot_distance_weight: 0.15
   shot_closed_weight: 0.3

@@ -39,7 +39,8 @@ class SupportSpec(Strict):
 class BallPlaySpec(Strict):
     """The active player's choice: a pass, a shot or carrying the ball forward, by utility."""
 
-    shot_range_m: float = Field(gt=0)
+    shot_range_m: float = Field(gt=0, description="balls farther than this from the goal's "
+                                "middle (m) have no shot option; at most max_kick_distance_m")
     shot_utility: float = Field(description="a shot from point blank at an open goal ...")
     shot_distance_weight: float = Field(ge=0, description="... minus this per m from the ball "
                                         "to the goal's middle ...")
@@ -68,6 +69,14 @@ class BallPlaySpec(Strict):
     kick_power_margin: float = Field(gt=0, description="passes are kicked this factor farther "
                                      "than the receiver (the ball should reach, not stop short)")
     max_kick_distance_m: float = Field(gt=0)
+
+    @model_validator(mode="after")
+    def _shots_reach_the_goal(self) -> "BallPlaySpec":
+        if self.shot_range_m > self.max_kick_distance_m:
+            raise ValueError(f"shot_range_m ({self.shot_range_m} m) must be at most "
+                             f"max_kick_distance_m ({self.max_kick_distance_m} m): a shot from "
+                             "farther stops short of the goal")
+        return self
 
     @model_validator(mode="after")
     def _blocked_inside_open(self) -> "BallPlaySpec":

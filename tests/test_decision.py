@@ -114,6 +114,17 @@ def test_an_open_goal_in_range_beats_the_carry_and_a_sideways_pass(spec):
     assert half_closed is not None and half_closed.utility < open_goal.utility
     nearer = shot_option(situation(ball=(edge[0] + 1.0, 0.0)), b)
     assert nearer.utility > open_goal.utility
+    assert shot_option(situation(ball=(4.5 - 1.05 * b.shot_range_m, 0.0)), b) is None
+
+
+def test_a_shot_range_beyond_the_kicks_reach_is_refused(tmp_path):
+    bad = tmp_path / "soccer.yaml"
+    text = (CONFIG_DIR / "soccer.yaml").read_text()
+    assert "  shot_range_m: 2.7\n" in text
+    bad.write_text(text.replace("  shot_range_m: 2.7\n", "  shot_range_m: 3.5\n"))
+    with pytest.raises(ConfigError, match=r"soccer.yaml: .*shot_range_m \(3.5 m\) must be at most "
+                                          r"max_kick_distance_m"):
+        load(SoccerSpec, bad)
 
 
 def test_passes_go_forward_to_open_teammates(spec):
