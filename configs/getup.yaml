@@ -102,9 +102,12 @@ getup:
   # posture face down; or the back get-up's roll): lift the chest onto the forearms, into the
   # posture the front get-up starts from, then the front frames follow in the same motion
   # (behaviors/getup.py). Arms out to the sides with the legs nearly straight (so that the arms can
-  # go overhead along the ground from along the body), arms overhead, then the shoulders pitch
+  # go overhead along the ground from along the body), the arms swept overhead while still out
+  # to the sides, then in over the head, then the shoulders pitch
   # down while the elbows bend: the chest rises onto the forearms (the shoulders' 1.3 N*m suffice
-  # with the elbows as pivots). The last two frames are the ones the back get-up ended with in the
+  # with the elbows as pivots). The sweep (the second frame) came in the fifth round of the front
+  # motion (see there and the frame's comment); the figures below were measured before it, with
+  # the motors' targets reached at once. The last two frames are the ones the back get-up ended with in the
   # third round, found there by a (1+1) evolution strategy (see the back motion's comment; without
   # their head yaw, the overhead frame now 0.30 s instead of 0.245 s); the first is hand-made. Checked (issue 5, fourth
   # round) on front pushes whose first attempt was made to fail in the test script (hips flexed to
@@ -133,7 +136,7 @@ getup:
       hold_s: 0.09
       joints_deg: {HeadPitch: -38.5, LShoulderPitch: -37.4, RShoulderPitch: -12.1, LShoulderRoll: 52.6, RShoulderRoll: 17.4, LElbowYaw: -60.3, RElbowYaw: 78.6, LElbowRoll: -71.9, RElbowRoll: 64.4, LHipYawPitch: 11.9, RHipYawPitch: -15.3, LHipRoll: 3.9, RHipRoll: -10.2, LHipPitch: 27.7, RHipPitch: -5.1, LKneePitch: 82.6, RKneePitch: 56.4, LAnklePitch: -31.0, RAnklePitch: 4.3}
   # Lying on the back (chest up): roll over onto the front, flat on the chest, then front_flat
-  # (above: arms out, overhead, lift onto the forearms) follows as part of the same motion
+  # (above: arms out, swept overhead, in, lift onto the forearms) follows as part of the same motion
   # (behaviors/getup.py), then the front get-up follows within the same attempt (a motion that
   # leaves the robot on another side is followed by that side's motion). A sit-up does not work
   # with these motors (3 N*m at the hips: the torso rose to about 35 degrees, never over the feet).
