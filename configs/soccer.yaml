@@ -38,6 +38,13 @@ ball_play:
   shot_utility: 1.0
   shot_distance_weight: 0.15
   shot_closed_weight: 0.3
+  # Shots were all kicked at max_kick_distance_m: the far kick, which first walks to its own
+  # spot and turns round the ball; in the default match (seed 0, tree 00e58a2) its shots from
+  # 1.2 to 2.6 m took 15 to 22 s from the decision to the kick. Kicked 1.2 times the distance
+  # to the target point, a shot from up to 1.24 m is the flat kick (configs/kick.yaml power:
+  # up to 1.49 m), from where the player stands (its distance's spread: up to 14% of it
+  # forward and at +-45 deg in bench kick, more to the sides).
+  shot_power_margin: 1.2
   shot_samples: 7
   shot_post_margin_m: 0.15
   # A teammate 1 m straight ahead of the passer is 0.8 m beyond the ball: with 0.8 here the

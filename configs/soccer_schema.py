@@ -46,6 +46,9 @@ class BallPlaySpec(Strict):
                                         "to the goal's middle ...")
     shot_closed_weight: float = Field(ge=0, description="... minus this times the share of the "
                                       "goal mouth's sampled points an opponent closes")
+    shot_power_margin: float = Field(ge=1.0, description="shots are kicked this factor farther "
+                                     "than the goal line's target point (at most "
+                                     "max_kick_distance_m)")
     shot_samples: int = Field(ge=2, description="points across the goal mouth tried as targets")
     shot_post_margin_m: float = Field(ge=0)
     pass_min_m: float = Field(gt=0)

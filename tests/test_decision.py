@@ -94,6 +94,12 @@ def test_a_shot_needs_range_and_an_open_goal(spec):
     near = situation(ball=(3.0, 0.3))
     shot = shot_option(near, b)
     assert shot is not None and shot.kind == SHOT and shot.target[0] == 4.5
+    # kicked past the line by the margin, at most the farthest kick
+    to_target = float(np.linalg.norm(shot.target - near.ball))
+    assert shot.distance_m == pytest.approx(b.shot_power_margin * to_target)
+    far = shot_option(situation(ball=(4.5 - 0.99 * b.shot_range_m, 0.0)), b)
+    assert far.distance_m == pytest.approx(min(b.shot_power_margin * 0.99 * b.shot_range_m,
+                                               b.max_kick_distance_m))
     assert choose(near, b)[0].kind == SHOT
     assert shot_option(situation(ball=(-1.0, 0.0)), b) is None  # out of range
     # a wall of defenders on the goal line closes every point of the mouth
