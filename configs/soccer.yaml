@@ -39,7 +39,7 @@ ball_play:
   shot_distance_weight: 0.15
   shot_closed_weight: 0.3
   # Shots were all kicked at max_kick_distance_m: the far kick, which first walks to its own
-  # spot and turns round the ball; in the default match (seed 0, tree 00e58a2) its shots from
+  # spot and turns round the ball; in the default match (seed 0, tree 3c13fc8) its shots from
   # 1.2 to 2.6 m took 15 to 22 s from the decision to the kick. Kicked 1.2 times the distance
   # to the target point, a shot from up to 1.24 m is the flat kick (configs/kick.yaml power:
   # up to 1.49 m), from where the player stands (its distance's spread: up to 14% of it
