@@ -71,7 +71,7 @@ def shot_option(s: Situation, spec: BallPlaySpec) -> Option | None:
     utility = (spec.shot_utility - spec.shot_distance_weight * distance
                - spec.shot_closed_weight * closed_share)
     # past the line by the margin: a near shot is the flat kick from where the player stands,
-    # not the far kick, whose walk to its spot took 18 to 22 s in the default match
+    # not the far kick, whose walk to its spot took 15 to 22 s in the default match
     to_target = float(np.linalg.norm(target - s.ball))
     power = min(spec.shot_power_margin * to_target, spec.max_kick_distance_m)
     return Option(SHOT, target, power, utility,

@@ -68,7 +68,8 @@ getup:
   # strategy (steps 2 deg and 0.03 s, one-fifth rule) scoring success within 12 s and time on
   # ground truth after backward pushes (trial seeds 2500-2511) and forward ones (2000-2005);
   # 67 candidates, the best 18/18 in 5.55 s on average (10/18, 12.9 s before), kept over the best
-  # of 125 (5.40 s) for doing better on held-out seeds (bench walk in the back motion's comment).
+  # of 125 (5.40 s): on held-out seeds faster on average (5.34 against 5.53 s) and in the worst
+  # case (10.3 against 16.5 s; bench walk in the back motion's comment).
   # The first frame sets every leg and head joint, so that the start does not depend on how the
   # robot landed (after the back roll the hips can be twisted). Angles within the joint limits of
   # shared/reference/nao_h25_v50.json. From a flat prone posture (a failed attempt) this motion
@@ -125,7 +126,8 @@ getup:
     # arms still out to the sides, shoulders pitched overhead: the arms sweep along the ground
     # beside the body before they come in (added in the fifth round of the front motion: with
     # the roll and the pitch turning together, the right arm stayed under the chest after the
-    # back roll in 4 of 20 back get-ups, bench walk --seed 0, and the lift failed)
+    # back roll and the lift failed, traced in a back push of bench walk --seed 0 that failed;
+    # 4 of its 20 back get-ups failed and 10 more needed a second or third attempt)
     - duration_s: 0.3
       joints_deg: {LShoulderPitch: -113.1, RShoulderPitch: -72.7}
     # arms in over the head, elbows nearly straight

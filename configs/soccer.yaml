@@ -31,8 +31,9 @@ ball_play:
   # forward (0.58). With the weights below those shots are worth 0.60 and 0.61 (the second
   # beats that pass by 0.03); a goal 1 of 7 open 2.6 m away 0.35, above the carry. Beyond
   # the range no shot is considered: 2.7 m, below the farthest kick (max_kick_distance_m,
-  # 2.87 to 2.97 m measured) by the goal's off-centre points (2.77 m to the farthest one
-  # sampled) and some (a shot from 3 m, kicked 2.9 m, stops short). Checked on loading: at
+  # 2.87 to 2.97 m measured) by the goal's off-centre points in front of the goal (2.77 m to
+  # the farthest one sampled); from the side they lie farther (up to 3.3 m near the goal
+  # line), and a shot there at the nearest open point may stop short. Checked on loading: at
   # most max_kick_distance_m.
   shot_range_m: 2.7
   shot_utility: 1.0
