@@ -193,7 +193,7 @@ class PowerPoint(Strict):
     @property
     def flat(self) -> bool:
         """An entry of the flat-sole calibration: it sets no Table 1 value but the power's (a
-        key of POWER_SET_KEYS given, even at 0, makes it a swinging-sole entry)."""
+        key of POWER_SET_KEYS given, even at 0, makes it not one)."""
         return all(getattr(self, key) is None for key in POWER_SET_KEYS)
 
 
@@ -323,19 +323,20 @@ class KickSpec(Strict):
         flat = [p.distance_m for p in self.power if p.flat]
         if long_kick is None or not flat:
             return self
+        flat_top = max(flat)
         for index, point in enumerate(self.power):
-            if not point.flat and point.distance_m <= max(flat):
+            if not point.flat and point.distance_m <= flat_top:
                 keys = [key for key in POWER_SET_KEYS if getattr(point, key) is not None]
                 raise ValueError(
                     f"power[{index}]: the entry at {point.distance_m:g} m sets {', '.join(keys)} "
                     f"(an entry that sets any of {', '.join(POWER_SET_KEYS)}, even at 0, is "
                     f"not of the flat-sole calibration) at or below the flat-sole entry at "
-                    f"{max(flat):g} m; expected every flat-sole entry nearer than every other, "
+                    f"{flat_top:g} m; expected every flat-sole entry nearer than every other, "
                     f"as the far kick's walk (reposition.long_kick) begins where the flat "
                     f"kick ends")
-        if long_kick.beyond_m > max(flat) + 1e-9:
+        if long_kick.beyond_m > flat_top + 1e-9:
             raise ValueError(f"reposition.long_kick.beyond_m: {long_kick.beyond_m:g} m is beyond "
-                             f"the flat-sole kick's farthest power entry ({max(flat):g} m); "
+                             f"the flat-sole kick's farthest power entry ({flat_top:g} m); "
                              f"expected at most that")
         return self
 
