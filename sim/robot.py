@@ -51,8 +51,6 @@ class SimRobot:
         self.id = pb.loadURDF(str(URDF_PATH), flags=pb.URDF_USE_INERTIA_FROM_FILE,
                               physicsClientId=client)
         self._index_joints_and_links()
-        self._target = np.array(joint_angles, dtype=float)
-        self._previous_target = self._target.copy()
         self._gain = sim.motors.position_gain_per_s
         self._interpolate = sim.motors.target_interpolation == "linear"
         self._max_torque = np.array([self._limits[n][2] for n in JOINT_NAMES])
