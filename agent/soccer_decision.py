@@ -5,7 +5,8 @@ player beams to its formation place and stands; in the opponents' set plays it k
 the ball; otherwise the team's roles are worked out (`agent.roles`: the player soonest at the
 ball is active, number 1 keeps goal, the others support) and
 
-* the active player walks to the ball (steered by its vision estimate), chooses a pass, a shot
+* the active player walks to the ball (steered by its vision estimate; near it, to where the
+  kick it plans can be played from: `agent.approach`), chooses a pass, a shot
   or carrying the ball forward (`agent.ball_play`, the reason logged), and kicks: with the
   omnidirectional kick toward the target from wherever it stands (`agent.kick_decision`), or,
   in a keyframe team, after walking around the ball to the keyframe kick's alignment
@@ -26,7 +27,8 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from agent.ball_play import choose, kick_direction_deg, line_clear, straight_carry_option
+from agent.approach import aimed_approach_pose, aimed_end_in_robot_frame, facing_ball_pose
+from agent.ball_play import Option, choose, kick_direction_deg, line_clear, straight_carry_option
 from agent.keyframe_kick_decision import KeyframeKickOnce
 from agent.kick_decision import KickOnce
 from agent.roles import (ACTIVE, GOALKEEPER, active_player, goalkeeper_target, mate_is_passing,
@@ -92,6 +94,7 @@ class SoccerDecision:
     _sub_started: float = field(default=0.0, repr=False)
     _field_target: np.ndarray = field(default_factory=lambda: np.zeros(3), repr=False)
     _has_target: bool = field(default=False, repr=False)
+    _aim: Option | None = field(default=None, repr=False)  # the kick the approach is aimed for
     _beam: tuple | None = field(default=None, repr=False)
     _beamed_in: str | None = field(default=None, repr=False)
     _say: str | None = field(default=None, repr=False)
@@ -225,29 +228,69 @@ class SoccerDecision:
             self.intention = "search"
             behaviors.request("stand")
             return
-        a = self.spec.approach
-        near_x, far_x, half_y = a.ready_window_m
         distance = float(np.hypot(*ball))
-        ready = (self.kicker == "keyframe" and distance <= a.keyframe_handover_m) or (
-            near_x <= ball[0] <= far_x and abs(ball[1]) <= half_y)
-        if ready and world.ball.known and s.ball is not None:
+        self._aim = self._approach_aim(s, distance)
+        if self._ready(ball, distance, s) and world.ball.known and s.ball is not None:
             self._start_kick(world, behaviors, s)
             return
         self.intention = "go_to_ball"
         behaviors.request("walk_to_pose", x=0.0, y=0.0, theta=0.0,
                           pose_estimate=self._pose_from_ball_target,
-                          settings=dict(a.walk_to_pose), obstacles=self._other_robots)
+                          settings=dict(self.spec.approach.walk_to_pose),
+                          obstacles=self._other_robots)
+
+    def _ready(self, ball: np.ndarray, distance_m: float, s: Situation) -> bool:
+        """Whether the walk to the ball is over (ball: robot frame, m): for the keyframe kicker
+        within its handover distance (its kick walks round the ball itself); with a planned
+        kick at the aimed approach's end pose; else with the ball in the ready window."""
+        a = self.spec.approach
+        if self.kicker == "keyframe":
+            return distance_m <= a.keyframe_handover_m
+        if self._aim is not None:
+            end = aimed_end_in_robot_frame(ball, *self._aimed_end_inputs(ball, s))
+            return (float(np.hypot(*end[:2])) <= a.aim.ready_within_m
+                    and abs(math.degrees(end[2])) <= a.aim.ready_within_deg)
+        near_x, far_x, half_y = a.ready_window_m
+        return near_x <= ball[0] <= far_x and abs(ball[1]) <= half_y
+
+    def _approach_aim(self, s: Situation, distance_m: float) -> Option | None:
+        """The option the player would choose now, once within `approach.aim.within_m` of the
+        ball, if of a kind in `aim.kinds`; else None (and without `aim` in the config)."""
+        aim = self.spec.approach.aim
+        if aim is None or distance_m > aim.within_m or s.ball is None:
+            return None
+        option, _ = choose(s, self.spec.ball_play)
+        return option if option.kind in aim.kinds else None
+
+    def _aimed_end_inputs(self, ball: np.ndarray, s: Situation) -> tuple[float, list, float]:
+        """(kick direction rad, robot frame; the ball spots at the end; the heading tolerance
+        rad) of the planned kick: a far kick (beyond `long_kick.beyond_m`, omni kicker) ends
+        with the ball at its spot ahead of either foot and the heading within its
+        `within_deg`, so that its own walk to that spot (3 to 8 s) is not needed; any other
+        with the ball `stop_distance_m` straight ahead within `aim.tolerance_deg`."""
+        a = self.spec.approach
+        target = relative(s.pose, [self._aim.target[0], self._aim.target[1], 0.0])
+        direction = math.atan2(target[1] - ball[1], target[0] - ball[0])
+        long = self.reposition.long_kick if self.reposition is not None else None
+        if (self.kicker == "omni" and long is not None and long.ball_spot is not None
+                and self._aim.distance_m > long.beyond_m):
+            x, y = long.ball_spot
+            tolerance = min(a.aim.tolerance_deg, long.within_deg)
+            return direction, [(x, y), (x, -y)], math.radians(tolerance)
+        return direction, [(a.stop_distance_m, 0.0)], math.radians(a.aim.tolerance_deg)
 
     def _pose_from_ball_target(self, world: WorldModel) -> tuple[float, float, float]:
-        """The robot's pose in the frame of the place `stop_distance_m` short of the ball on
-        the line from the robot to it, facing the ball (from the ball estimate, robot frame)."""
+        """The robot's pose in the frame of the walk's target by the ball (from the ball
+        estimate, robot frame): `stop_distance_m` short of it facing it, or, with a planned
+        kick (`_approach_aim`), turned round it toward the kick (`agent.approach`)."""
         s = self._situation
         ball = self._ball_robot(world, s) if s is not None else None
         if ball is None:
             return 0.0, 0.0, 0.0
-        distance = float(np.hypot(*ball))
-        bearing = math.atan2(ball[1], ball[0])
-        return float(self.spec.approach.stop_distance_m - distance), 0.0, float(-bearing)
+        a = self.spec.approach
+        if self._aim is None:
+            return facing_ball_pose(ball, a.stop_distance_m)
+        return aimed_approach_pose(ball, *self._aimed_end_inputs(ball, s), a.aim.orbit)
 
     def _start_kick(self, world: WorldModel, behaviors: BehaviorManager, s: Situation) -> None:
         option, options = choose(s, self.spec.ball_play)

@@ -90,6 +90,26 @@ approach:
     angle_tolerance_deg: 8.0
     slow_down_distance_m: 0.4
     hysteresis: 3.0
+  # Within within_m of the ball the player plans its kick every cycle and ends the walk with
+  # the kick's direction within tolerance_deg of its heading, circling the ball (orbit, as the
+  # keyframe kick's walk: behaviors/ball_approach.py) when far round it (agent/approach.py);
+  # a far kick (configs/kick.yaml reposition.long_kick) ends with the ball at its spot. The
+  # walk is over within ready_within_m and ready_within_deg of that end pose (above the
+  # walk's tolerances, walk_to_pose above). Facing the ball instead, and kicking once it
+  # was in ready_window_m, passes went 77 to 123 deg off the heading, beyond the kick from
+  # where the robot stands (-75 to +75 deg with the ball straight ahead), and all were asked
+  # beyond the flat kick (1.4 to 2.9 m) and walked to the far kick's spot first: 6 of 10
+  # were dropped for an opponent in the line meanwhile (default match, seed 0, tree 379361b).
+  # Passes only: aimed for shots and carries too, the omni team scored 2 - 2 against the
+  # keyframe team over `bench match --half-duration 120` (17 shots; 6 - 4 and 33 shots facing
+  # the ball, tree 9c57b6a), passes completed 11 of 15.
+  aim:
+    within_m: 1.0
+    tolerance_deg: 35.0
+    kinds: [pass]
+    ready_within_m: 0.04
+    ready_within_deg: 10.0
+    orbit: {orbit_radius_m: 0.3, direct_within_deg: 30.0, orbit_step_deg: 40.0}
 
 kick:
   settle_s: 0.4

@@ -2,8 +2,11 @@
 agent/soccer_decision.py). SI units unless a key says otherwise (`*_deg`)."""
 from __future__ import annotations
 
+from typing import Literal
+
 from pydantic import Field, model_validator
 
+from configs.keyframe_schema import OrbitSpec
 from configs.schema import Strict
 
 
@@ -89,8 +92,25 @@ class BallPlaySpec(Strict):
         return self
 
 
+class AimedApproachSpec(Strict):
+    """The last part of the walk to the ball, with the kick in mind (agent/approach.py)."""
+
+    within_m: float = Field(gt=0, description="nearer the ball than this, the player plans its "
+                            "kick every cycle and walks to where it can play it")
+    tolerance_deg: float = Field(ge=0, le=90, description="the walk ends with the kick's "
+                                 "direction at most this far off the heading")
+    kinds: list[Literal["pass", "shot", "dribble"]] = Field(
+        min_length=1, description="the kinds of kick (agent/ball_play.py) aimed for; for the "
+        "others the walk faces the ball")
+    ready_within_m: float = Field(gt=0, description="the walk is over with the robot this "
+                                  "near its end pose ...")
+    ready_within_deg: float = Field(gt=0, description="... and its heading this near")
+    orbit: OrbitSpec
+
+
 class ApproachSpec(Strict):
-    """Walking to the ball before a kick: the ball ends this far ahead, between the feet."""
+    """Walking to the ball before a kick: the ball ends this far ahead, between the feet;
+    with `aim`, the heading turned toward the kick's direction, else facing the ball."""
 
     stop_distance_m: float = Field(gt=0)
     ready_window_m: tuple[float, float, float] = Field(description="kick once the ball is at x "
@@ -98,6 +118,22 @@ class ApproachSpec(Strict):
     keyframe_handover_m: float = Field(gt=0, description="the keyframe kicker walks around the "
                                        "ball from this distance on")
     walk_to_pose: dict[str, float] = Field(default_factory=dict)
+    aim: AimedApproachSpec | None = None
+
+    @model_validator(mode="after")
+    def _ready_beyond_the_walks_tolerance(self) -> "ApproachSpec":
+        """The walk stops within its own tolerances: an aimed walk over only nearer its end
+        than those would stop short of ready and never kick."""
+        if self.aim is None:
+            return self
+        for ready, key in ((self.aim.ready_within_m, "position_tolerance_m"),
+                           (self.aim.ready_within_deg, "angle_tolerance_deg")):
+            walk = self.walk_to_pose.get(key)
+            if walk is not None and ready <= walk:
+                name = "ready_within_m" if key.endswith("_m") else "ready_within_deg"
+                raise ValueError(f"aim.{name} ({ready:g}) must be above walk_to_pose.{key} "
+                                 f"({walk:g}): the walk would stop before the kick is ready")
+        return self
 
 
 class KickSettleSpec(Strict):
