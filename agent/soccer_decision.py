@@ -230,7 +230,9 @@ class SoccerDecision:
             return
         distance = float(np.hypot(*ball))
         self._aim = self._approach_aim(s, distance)
-        if self._ready(ball, distance, s) and world.ball.known and s.ball is not None:
+        arrived = (getattr(behaviors, "current_name", None) == "walk_to_pose"
+                   and behaviors.current.arrived)
+        if self._ready(ball, distance, s, arrived) and world.ball.known and s.ball is not None:
             self._start_kick(world, behaviors, s)
             return
         self.intention = "go_to_ball"
@@ -239,19 +241,24 @@ class SoccerDecision:
                           settings=dict(self.spec.approach.walk_to_pose),
                           obstacles=self._other_robots)
 
-    def _ready(self, ball: np.ndarray, distance_m: float, s: Situation) -> bool:
+    def _ready(self, ball: np.ndarray, distance_m: float, s: Situation,
+               arrived: bool = False) -> bool:
         """Whether the walk to the ball is over (ball: robot frame, m): for the keyframe kicker
         within its handover distance (its kick walks round the ball itself); with a planned
-        kick at the aimed approach's end pose; else with the ball in the ready window."""
+        kick at the aimed approach's end pose, or once the walk has `arrived` (it then stands
+        until the error exceeds its hysteresis, beyond ready_within_*) with the ball in the
+        ready window; else with the ball in the ready window."""
         a = self.spec.approach
         if self.kicker == "keyframe":
             return distance_m <= a.keyframe_handover_m
-        if self._aim is not None:
-            end = aimed_end_in_robot_frame(ball, *self._aimed_end_inputs(ball, s))
-            return (float(np.hypot(*end[:2])) <= a.aim.ready_within_m
-                    and abs(math.degrees(end[2])) <= a.aim.ready_within_deg)
         near_x, far_x, half_y = a.ready_window_m
-        return near_x <= ball[0] <= far_x and abs(ball[1]) <= half_y
+        in_window = near_x <= ball[0] <= far_x and abs(ball[1]) <= half_y
+        if self._aim is None:
+            return in_window
+        end = aimed_end_in_robot_frame(ball, *self._aimed_end_inputs(ball, s))
+        at_end = (float(np.hypot(*end[:2])) <= a.aim.ready_within_m
+                  and abs(math.degrees(end[2])) <= a.aim.ready_within_deg)
+        return at_end or (arrived and in_window)
 
     def _approach_aim(self, s: Situation, distance_m: float) -> Option | None:
         """The option the player would choose now, once within `approach.aim.within_m` of the
@@ -265,9 +272,11 @@ class SoccerDecision:
     def _aimed_end_inputs(self, ball: np.ndarray, s: Situation) -> tuple[float, list, float]:
         """(kick direction rad, robot frame; the ball spots at the end; the heading tolerance
         rad) of the planned kick: a far kick (beyond `long_kick.beyond_m`, omni kicker) ends
-        with the ball at its spot ahead of either foot and the heading within its
-        `within_deg`, so that its own walk to that spot (3 to 8 s) is not needed; any other
-        with the ball `stop_distance_m` straight ahead within `aim.tolerance_deg`."""
+        with the ball at its spot ahead of either foot and the heading along the kick (the
+        far kick keeps its heading within `long_kick.within_deg`, else turns round the ball
+        itself), so that its own walk to that spot (3 to 8 s) is at most a correction of a
+        few centimetres; any other with the ball `stop_distance_m` straight ahead within
+        `aim.tolerance_deg`. The keyframe kicker's walk ends so too until its handover."""
         a = self.spec.approach
         target = relative(s.pose, [self._aim.target[0], self._aim.target[1], 0.0])
         direction = math.atan2(target[1] - ball[1], target[0] - ball[0])
@@ -275,8 +284,7 @@ class SoccerDecision:
         if (self.kicker == "omni" and long is not None and long.ball_spot is not None
                 and self._aim.distance_m > long.beyond_m):
             x, y = long.ball_spot
-            tolerance = min(a.aim.tolerance_deg, long.within_deg)
-            return direction, [(x, y), (x, -y)], math.radians(tolerance)
+            return direction, [(x, y), (x, -y)], 0.0
         return direction, [(a.stop_distance_m, 0.0)], math.radians(a.aim.tolerance_deg)
 
     def _pose_from_ball_target(self, world: WorldModel) -> tuple[float, float, float]:

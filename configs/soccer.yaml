@@ -90,19 +90,21 @@ approach:
     angle_tolerance_deg: 8.0
     slow_down_distance_m: 0.4
     hysteresis: 3.0
-  # Within within_m of the ball the player plans its kick every cycle and ends the walk with
-  # the kick's direction within tolerance_deg of its heading, circling the ball (orbit, as the
-  # keyframe kick's walk: behaviors/ball_approach.py) when far round it (agent/approach.py);
-  # a far kick (configs/kick.yaml reposition.long_kick) ends with the ball at its spot. The
-  # walk is over within ready_within_m and ready_within_deg of that end pose (above the
-  # walk's tolerances, walk_to_pose above). Facing the ball instead, and kicking once it
-  # was in ready_window_m, passes went 77 to 123 deg off the heading, beyond the kick from
-  # where the robot stands (-75 to +75 deg with the ball straight ahead), and all were asked
-  # beyond the flat kick (1.4 to 2.9 m) and walked to the far kick's spot first: 6 of 10
-  # were dropped for an opponent in the line meanwhile (default match, seed 0, tree 379361b).
-  # Passes only: aimed for shots and carries too, the omni team scored 2 - 2 against the
-  # keyframe team over `bench match --half-duration 120` (17 shots; 6 - 4 and 33 shots facing
-  # the ball, tree 9c57b6a), passes completed 11 of 15.
+  # Within within_m of the ball the player plans its kick every cycle and, for the kinds in
+  # `kinds`, ends the walk with the kick's direction within tolerance_deg of its heading,
+  # circling the ball (orbit, as the keyframe kick's walk: behaviors/ball_approach.py) when
+  # far round it; a far kick (configs/kick.yaml reposition.long_kick) ends with the ball at its
+  # spot and the heading along the kick (agent/approach.py). The walk is over within
+  # ready_within_m and ready_within_deg of that end pose, or once it has arrived (within its
+  # tolerances, walk_to_pose above) with the ball in ready_window_m. The keyframe team's walk
+  # is aimed so too, until its handover. Facing the ball instead, and kicking once it was in
+  # ready_window_m, 7 of the 10 passes decided in the default match (seed 0, tree 379361b)
+  # went 77 to 123 deg off the heading, beyond the kick from where the robot stands (-75 to
+  # +75 deg with the ball straight ahead), 8 were asked beyond the flat kick (1.52 to 2.9 m)
+  # and walked to the far kick's spot first, and 6 were dropped for an opponent in the line.
+  # kinds: aimed for shots and carries too (in an earlier form of the far kick's end pose),
+  # the omni team drew 2 - 2 with the keyframe team over `bench match --half-duration 120`,
+  # 17 shots (6 - 4 and 33 shots facing the ball, tree 9c57b6a).
   aim:
     within_m: 1.0
     tolerance_deg: 35.0

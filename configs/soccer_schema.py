@@ -103,7 +103,8 @@ class AimedApproachSpec(Strict):
         min_length=1, description="the kinds of kick (agent/ball_play.py) aimed for; for the "
         "others the walk faces the ball")
     ready_within_m: float = Field(gt=0, description="the walk is over with the robot this "
-                                  "near its end pose ...")
+                                  "near its end pose ... (or once the walk has arrived with "
+                                  "the ball in ready_window_m)")
     ready_within_deg: float = Field(gt=0, description="... and its heading this near")
     orbit: OrbitSpec
 
@@ -119,21 +120,6 @@ class ApproachSpec(Strict):
                                        "ball from this distance on")
     walk_to_pose: dict[str, float] = Field(default_factory=dict)
     aim: AimedApproachSpec | None = None
-
-    @model_validator(mode="after")
-    def _ready_beyond_the_walks_tolerance(self) -> "ApproachSpec":
-        """The walk stops within its own tolerances: an aimed walk over only nearer its end
-        than those would stop short of ready and never kick."""
-        if self.aim is None:
-            return self
-        for ready, key in ((self.aim.ready_within_m, "position_tolerance_m"),
-                           (self.aim.ready_within_deg, "angle_tolerance_deg")):
-            walk = self.walk_to_pose.get(key)
-            if walk is not None and ready <= walk:
-                name = "ready_within_m" if key.endswith("_m") else "ready_within_deg"
-                raise ValueError(f"aim.{name} ({ready:g}) must be above walk_to_pose.{key} "
-                                 f"({walk:g}): the walk would stop before the kick is ready")
-        return self
 
 
 class KickSettleSpec(Strict):

@@ -75,3 +75,24 @@ def test_a_far_kick_ends_with_the_ball_at_the_spot_ahead_of_the_nearer_foot():
     assert np.allclose(aimed_end_in_robot_frame(ball, 0.0, spots[:1], 0.0),
                        waypoint_in_robot_frame(aimed_approach_pose(ball, 0.0, spots[:1], 0.0,
                                                                    ORBIT)))
+
+
+def test_a_robot_already_at_an_end_pose_within_the_tolerance_stays():
+    """With the ball at an off-centre spot (a far kick's, ahead of the right foot) and the kick
+    5 deg off the heading, inside a 10 deg tolerance, the end pose is where the robot is: the
+    tolerance is measured from the heading, not from the bearing of the ball."""
+    spot = (0.15, -0.05)
+    end = aimed_end_in_robot_frame(np.array(spot), math.radians(5.0), [spot, (0.15, 0.05)],
+                                   math.radians(10.0))
+    assert end == pytest.approx([0.0, 0.0, 0.0], abs=1e-12)
+
+
+def test_mirrored_spots_tie_on_the_kick_line_and_the_first_is_taken():
+    """A robot on the kick's line is equally near both feet's spots: the first (the right
+    foot's) is taken, whatever the rounding; well off the line the nearer one is."""
+    spots = [(0.15, -0.05), (0.15, 0.05)]
+    for wobble in (0.0, 1e-9, -1e-9):
+        end = aimed_end_in_robot_frame(np.array([0.6, wobble]), 0.0, spots, 0.0)
+        assert relative(end, [0.6, wobble, 0.0])[1] == pytest.approx(-0.05, abs=1e-6)
+    end = aimed_end_in_robot_frame(np.array([0.6, 0.2]), 0.0, spots, 0.0)
+    assert relative(end, [0.6, 0.2, 0.0])[1] == pytest.approx(0.05, abs=1e-12)

@@ -386,8 +386,8 @@ def test_the_walk_to_the_ball_ends_turned_toward_the_kick_it_plans(spec, monkeyp
 
 def test_an_aimed_walk_is_over_at_its_end_pose_not_in_the_ready_window(spec):
     """The ball 0.2 m straight ahead is in the ready window; with the pass planned 90 deg to
-    the left the walk goes on round the ball; at the end pose (the ball straight ahead, the
-    pass the tolerance off the heading) it is over."""
+    the left the walk goes on round the ball, unless it has arrived; at the end pose (the ball
+    straight ahead, the pass the tolerance off the heading) it is over."""
     from agent.soccer_decision import SoccerDecision
 
     a = spec.approach
@@ -396,6 +396,11 @@ def test_an_aimed_walk_is_over_at_its_end_pose_not_in_the_ready_window(spec):
     decision._aim = choose(s, spec.ball_play)[0]
     assert decision._aim.kind == PASS
     assert not decision._ready(np.array([0.2, 0.0]), 0.2, s)
+    # arrived (the walk stands until its error exceeds its hysteresis): over if the ball is
+    # in the ready window, not if it is not (an earlier walk's arrival, far from the ball)
+    assert decision._ready(np.array([0.2, 0.0]), 0.2, s, arrived=True)
+    far = situation(ball=(0.6, 0.0), mates=[mate(2, (0.6, 2.0))], number=3)
+    assert not decision._ready(np.array([0.6, 0.0]), 0.6, far, arrived=True)
     turn = math.radians(90.0 - a.aim.tolerance_deg)  # the end heading, field frame
     pose = (0.2 - a.stop_distance_m * math.cos(turn), -a.stop_distance_m * math.sin(turn), turn)
     at_end = situation(pose=pose, ball=(0.2, 0.0), mates=[mate(2, (0.2, 2.0))], number=3)
@@ -407,10 +412,12 @@ def test_an_aimed_walk_is_over_at_its_end_pose_not_in_the_ready_window(spec):
 
 def test_a_far_pass_is_walked_to_with_the_ball_at_the_far_kicks_spot(spec):
     """A pass asked beyond the flat-sole kick (reposition.long_kick.beyond_m) ends its walk
-    with the ball at the far kick's spot ahead of either foot and the heading within the far
-    kick's within_deg, so that the kick need not walk there itself; a nearer pass with the
+    with the ball at the far kick's spot ahead of either foot and the heading along the kick
+    (the far kick's own walk has then at most centimetres to correct); a nearer pass with the
     ball stop_distance_m straight ahead. The keyframe kicker has no such spot."""
+    from agent.approach import aimed_end_in_robot_frame
     from agent.soccer_decision import SoccerDecision
+    from behaviors.walk.footsteps import relative
     from configs.kick_schema import KickSpec
 
     reposition = load(KickSpec, CONFIG_DIR / "kick.yaml").reposition
@@ -425,22 +432,14 @@ def test_a_far_pass_is_walked_to_with_the_ball_at_the_far_kicks_spot(spec):
         assert direction == pytest.approx(0.0)
         x, y = long.ball_spot
         if far:
-            assert spots == [(x, y), (x, -y)]
-            assert tolerance == pytest.approx(math.radians(min(a.aim.tolerance_deg, long.within_deg)))
+            assert spots == [(x, y), (x, -y)] and tolerance == 0.0
+            # on the kick's line: the ball ends at the first (right foot's) spot, facing the kick
+            end = aimed_end_in_robot_frame(ball, direction, spots, tolerance)
+            assert end[2] == pytest.approx(0.0)
+            assert relative(end, [*ball, 0.0])[:2] == pytest.approx([x, y], abs=1e-12)
         else:
             assert spots == [(a.stop_distance_m, 0.0)]
             assert tolerance == pytest.approx(math.radians(a.aim.tolerance_deg))
-
-
-def test_an_aimed_walk_that_would_stop_short_of_ready_is_refused(tmp_path):
-    """The walk stops within its position tolerance: an aimed approach ready only nearer
-    than that would never kick; refused on loading, naming both keys."""
-    bad = tmp_path / "soccer.yaml"
-    bad.write_text((CONFIG_DIR / "soccer.yaml").read_text().replace(
-        "ready_within_m: 0.04", "ready_within_m: 0.02"))
-    with pytest.raises(ConfigError, match=r"soccer.yaml: .*aim.ready_within_m .*"
-                                          r"walk_to_pose.position_tolerance_m"):
-        load(SoccerSpec, bad)
 
 
 def test_only_the_kinds_of_kick_in_aim_kinds_are_aimed_for(spec):
