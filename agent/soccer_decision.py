@@ -262,9 +262,10 @@ class SoccerDecision:
 
     def _approach_aim(self, s: Situation, distance_m: float) -> Option | None:
         """The option the player would choose now, once within `approach.aim.within_m` of the
-        ball, if of a kind in `aim.kinds`; else None (and without `aim` in the config)."""
+        ball, if of a kind in `aim.kinds`; else None (and without `aim` in the config, or with
+        it not enabled)."""
         aim = self.spec.approach.aim
-        if aim is None or distance_m > aim.within_m or s.ball is None:
+        if aim is None or not aim.enabled or distance_m > aim.within_m or s.ball is None:
             return None
         option, _ = choose(s, self.spec.ball_play)
         return option if option.kind in aim.kinds else None

@@ -102,10 +102,14 @@ approach:
   # went 77 to 123 deg off the heading, beyond the kick from where the robot stands (-75 to
   # +75 deg with the ball straight ahead), 8 were asked beyond the flat kick (1.52 to 2.9 m)
   # and walked to the far kick's spot first, and 6 were dropped for an opponent in the line.
-  # kinds: aimed for shots and carries too (in an earlier form of the far kick's end pose),
-  # the omni team drew 2 - 2 with the keyframe team over `bench match --half-duration 120`,
-  # 17 shots (6 - 4 and 33 shots facing the ball, tree 9c57b6a).
+  # Off: not better than facing the ball. Aimed for passes (tree ce35d76): `bench match
+  # --half-duration 120` omni 4 - keyframe 6, passes 7 of 9 (facing, 9c57b6a: 6 - 4, 10 of
+  # 15); `bench pass --kickers omni` 18 of 21 (19; misses at 3 m -90, +60, +90). Aimed for
+  # every kind, in an earlier form of the far kick's end pose: 2 - 2, 11 of 15, 17 shots (33);
+  # the drill 20 of 21; the default match (seed 0) 2-0 with 2 of 2 passes and 7 falls (1-0,
+  # 1 of 1, 13). Goals are few in these samples; the drill's 3 m passes decide its rate.
   aim:
+    enabled: false
     within_m: 1.0
     tolerance_deg: 35.0
     kinds: [pass]

@@ -95,6 +95,7 @@ class BallPlaySpec(Strict):
 class AimedApproachSpec(Strict):
     """The last part of the walk to the ball, with the kick in mind (agent/approach.py)."""
 
+    enabled: bool = Field(description="false: every walk to the ball faces it")
     within_m: float = Field(gt=0, description="nearer the ball than this, the player plans its "
                             "kick every cycle and walks to where it can play it")
     tolerance_deg: float = Field(ge=0, le=90, description="the walk ends with the kick's "

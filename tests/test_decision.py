@@ -21,6 +21,14 @@ def spec() -> SoccerSpec:
     return load(SoccerSpec, CONFIG_DIR / "soccer.yaml")
 
 
+@pytest.fixture(scope="module")
+def aimed(spec) -> SoccerSpec:
+    """The config with the aimed approach (approach.aim) enabled."""
+    a = spec.approach
+    return spec.model_copy(update={"approach": a.model_copy(update={
+        "aim": a.aim.model_copy(update={"enabled": True})})})
+
+
 def situation(pose=(0.0, 0.0, 0.0), ball=(0.5, 0.0), mates=(), opponents=(), side="left", number=2):
     return Situation(number=number, pose=np.array(pose, float), ball=np.array(ball, float),
                      mates={m.number: m for m in mates},
@@ -346,7 +354,7 @@ def test_a_carry_straight_ahead_is_no_option_when_it_goes_back(spec):
     assert not decision.kicks or "straight ahead" not in decision.kicks[-1].reason
 
 
-def test_the_walk_to_the_ball_ends_turned_toward_the_kick_it_plans(spec, monkeypatch):
+def test_the_walk_to_the_ball_ends_turned_toward_the_kick_it_plans(aimed, monkeypatch):
     """Within approach.aim.within_m the active player plans its kick each cycle and walks to
     where the kick's direction lies within the tolerance of its heading (agent/approach.py);
     farther, or without `aim`, it walks straight at the ball, facing it."""
@@ -355,18 +363,20 @@ def test_the_walk_to_the_ball_ends_turned_toward_the_kick_it_plans(spec, monkeyp
 
     from agent.approach import aimed_approach_pose, facing_ball_pose
 
-    a = spec.approach
+    a = aimed.approach
     requests = []
     behaviors = SimpleNamespace(request=lambda name, **kwargs: requests.append((name, kwargs)))
     # a teammate open 2 m to the robot's left: the pass is 90 deg off the heading
-    for ball_x, aimed_spec, aimed in ((0.8, a.aim, True), (1.5, a.aim, False), (0.8, None, False)):
+    disabled = a.aim.model_copy(update={"enabled": False})  # as in configs/soccer.yaml
+    for ball_x, aimed_spec, aims in ((0.8, a.aim, True), (1.5, a.aim, False), (0.8, None, False),
+                                     (0.8, disabled, False)):
         ball = np.array([ball_x, 0.0])
         world = SimpleNamespace(time_s=0.0, team_message=lambda intention: intention,
                                 pose=np.zeros(3),
                                 ball=SimpleNamespace(known=True, position=np.array([*ball, 0.0])))
         s = situation(ball=tuple(ball), mates=[mate(2, (ball_x, 2.0))], number=3)
         monkeypatch.setattr(soccer_decision, "situation_from", lambda world, number, s=s: s)
-        local = spec.model_copy(update={"approach": a.model_copy(update={"aim": aimed_spec})})
+        local = aimed.model_copy(update={"approach": a.model_copy(update={"aim": aimed_spec})})
         decision = soccer_decision.SoccerDecision(local, 3, (0.0, 0.0, 0.0))
         requests.clear()
         decision.decide(world, behaviors)
@@ -374,8 +384,8 @@ def test_the_walk_to_the_ball_ends_turned_toward_the_kick_it_plans(spec, monkeyp
         assert name == "walk_to_pose" and decision.intention == "go_to_ball"
         pose = kwargs["pose_estimate"](world)
         facing = facing_ball_pose(ball, a.stop_distance_m)
-        if aimed:
-            assert choose(s, spec.ball_play)[0].kind == PASS
+        if aims:
+            assert choose(s, aimed.ball_play)[0].kind == PASS
             assert pose == pytest.approx(aimed_approach_pose(
                 ball, math.pi / 2, [(a.stop_distance_m, 0.0)], math.radians(a.aim.tolerance_deg),
                 a.aim.orbit))
@@ -384,16 +394,16 @@ def test_the_walk_to_the_ball_ends_turned_toward_the_kick_it_plans(spec, monkeyp
             assert pose == pytest.approx(facing)
 
 
-def test_an_aimed_walk_is_over_at_its_end_pose_not_in_the_ready_window(spec):
+def test_an_aimed_walk_is_over_at_its_end_pose_not_in_the_ready_window(aimed):
     """The ball 0.2 m straight ahead is in the ready window; with the pass planned 90 deg to
     the left the walk goes on round the ball, unless it has arrived; at the end pose (the ball
     straight ahead, the pass the tolerance off the heading) it is over."""
     from agent.soccer_decision import SoccerDecision
 
-    a = spec.approach
+    a = aimed.approach
     s = situation(ball=(0.2, 0.0), mates=[mate(2, (0.2, 2.0))], number=3)
-    decision = SoccerDecision(spec, 3, (0.0, 0.0, 0.0))
-    decision._aim = choose(s, spec.ball_play)[0]
+    decision = SoccerDecision(aimed, 3, (0.0, 0.0, 0.0))
+    decision._aim = choose(s, aimed.ball_play)[0]
     assert decision._aim.kind == PASS
     assert not decision._ready(np.array([0.2, 0.0]), 0.2, s)
     # arrived (the walk stands until its error exceeds its hysteresis): over if the ball is
@@ -405,12 +415,12 @@ def test_an_aimed_walk_is_over_at_its_end_pose_not_in_the_ready_window(spec):
     pose = (0.2 - a.stop_distance_m * math.cos(turn), -a.stop_distance_m * math.sin(turn), turn)
     at_end = situation(pose=pose, ball=(0.2, 0.0), mates=[mate(2, (0.2, 2.0))], number=3)
     assert decision._ready(np.array([a.stop_distance_m, 0.0]), a.stop_distance_m, at_end)
-    unaimed = SoccerDecision(spec.model_copy(update={"approach": a.model_copy(
+    unaimed = SoccerDecision(aimed.model_copy(update={"approach": a.model_copy(
         update={"aim": None})}), 3, (0.0, 0.0, 0.0))
     assert unaimed._ready(np.array([0.2, 0.0]), 0.2, s)
 
 
-def test_a_far_pass_is_walked_to_with_the_ball_at_the_far_kicks_spot(spec):
+def test_a_far_pass_is_walked_to_with_the_ball_at_the_far_kicks_spot(aimed):
     """A pass asked beyond the flat-sole kick (reposition.long_kick.beyond_m) ends its walk
     with the ball at the far kick's spot ahead of either foot and the heading along the kick
     (the far kick's own walk has then at most centimetres to correct); a nearer pass with the
@@ -421,12 +431,12 @@ def test_a_far_pass_is_walked_to_with_the_ball_at_the_far_kicks_spot(spec):
     from configs.kick_schema import KickSpec
 
     reposition = load(KickSpec, CONFIG_DIR / "kick.yaml").reposition
-    long, a = reposition.long_kick, spec.approach
+    long, a = reposition.long_kick, aimed.approach
     ball = np.array([0.5, 0.0])
     for mate_m, kicker, far in ((2.0, "omni", True), (1.0, "omni", False), (2.0, "keyframe", False)):
         s = situation(ball=tuple(ball), mates=[mate(2, (ball[0] + mate_m, 0.0))], number=3)
-        decision = SoccerDecision(spec, 3, (0.0, 0.0, 0.0), kicker, reposition)
-        decision._aim = choose(s, spec.ball_play)[0]
+        decision = SoccerDecision(aimed, 3, (0.0, 0.0, 0.0), kicker, reposition)
+        decision._aim = choose(s, aimed.ball_play)[0]
         assert decision._aim.kind == PASS and (decision._aim.distance_m > long.beyond_m) == (mate_m > 1.5)
         direction, spots, tolerance = decision._aimed_end_inputs(ball, s)
         assert direction == pytest.approx(0.0)
@@ -442,14 +452,14 @@ def test_a_far_pass_is_walked_to_with_the_ball_at_the_far_kicks_spot(spec):
             assert tolerance == pytest.approx(math.radians(a.aim.tolerance_deg))
 
 
-def test_only_the_kinds_of_kick_in_aim_kinds_are_aimed_for(spec):
+def test_only_the_kinds_of_kick_in_aim_kinds_are_aimed_for(aimed):
     """With aim.kinds [pass], a carry (no teammate to pass to) is walked to facing the ball."""
     from agent.soccer_decision import SoccerDecision
 
-    assert spec.approach.aim.kinds == ["pass"]
-    decision = SoccerDecision(spec, 3, (0.0, 0.0, 0.0))
+    assert aimed.approach.aim.kinds == ["pass"]
+    decision = SoccerDecision(aimed, 3, (0.0, 0.0, 0.0))
     alone = situation(ball=(0.8, 0.0), number=3)
-    assert choose(alone, spec.ball_play)[0].kind == DRIBBLE
+    assert choose(alone, aimed.ball_play)[0].kind == DRIBBLE
     assert decision._approach_aim(alone, 0.8) is None
     passing = situation(ball=(0.8, 0.0), mates=[mate(2, (0.8, 2.0))], number=3)
     assert decision._approach_aim(passing, 0.8).kind == PASS
