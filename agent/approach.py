@@ -2,9 +2,10 @@
 
 Walking straight at the ball, the player ends facing along its approach. In the default match
 (seed 0, tree 379361b) 7 of the 10 passes decided went 77 to 123 deg off that heading, beyond
-what the omnidirectional kick plays from where the robot stands (the ball straight ahead: -75
-to +75 deg), and 8 were asked beyond the flat-sole kick (1.52 to 2.9 m), whose far kick first
-walks the ball to its spot: 6 were dropped for an opponent that came into the line meanwhile.
+what the omnidirectional kick plays from where the robot stands (the ball straight ahead:
+-75 to +75 deg, but for a gap at -60), and 8 were asked beyond the flat-sole kick (1.52 to
+2.9 m), whose far kick first walks the ball to its spot: 6 were dropped for an opponent that
+came into the line meanwhile.
 Aimed, the walk ends with the planned kick's direction within ``tolerance_deg`` of the
 heading, or for a far kick with the ball at its spot and the heading along the kick, so that
 the kick is played from where the walk stops.

@@ -100,11 +100,14 @@ approach:
   # is aimed so too, until its handover. Facing the ball instead, and kicking once it was in
   # ready_window_m, 7 of the 10 passes decided in the default match (seed 0, tree 379361b)
   # went 77 to 123 deg off the heading, beyond the kick from where the robot stands (-75 to
-  # +75 deg with the ball straight ahead), 8 were asked beyond the flat kick (1.52 to 2.9 m)
-  # and walked to the far kick's spot first, and 6 were dropped for an opponent in the line.
-  # Off: not better than facing the ball. Aimed for passes (tree ce35d76): `bench match
-  # --half-duration 120` omni 4 - keyframe 6, passes 7 of 9 (facing, 9c57b6a: 6 - 4, 10 of
-  # 15); `bench pass --kickers omni` 18 of 21 (19; misses at 3 m -90, +60, +90). Aimed for
+  # +75 deg with the ball straight ahead, but for a gap at -60), 8 were asked beyond the flat
+  # kick (1.52 to 2.9 m) and walked to the far kick's spot first, and 6 were dropped for an
+  # opponent in the line.
+  # Off: a trade. Aimed for passes (tree ce35d76) the default match (seed 0) completed 6 of 7
+  # passes, nearly straight ahead (-1 to +24 deg), but scored no goal (0-0, 1 shot; facing
+  # the ball 1-0, 1 of 1 passes); `bench match --half-duration 120` omni 4 - keyframe 6,
+  # passes 7 of 9 (facing, 9c57b6a: 6 - 4, 10 of 15); `bench pass --kickers omni` 18 of 21
+  # (19; misses at 3 m -90, +60, +90): three goals of issue 8 missed against one. Aimed for
   # every kind, in an earlier form of the far kick's end pose: 2 - 2, 11 of 15, 17 shots (33);
   # the drill 20 of 21; the default match (seed 0) 2-0 with 2 of 2 passes and 7 falls (1-0,
   # 1 of 1, 13). Goals are few in these samples; the drill's 3 m passes decide its rate.
