@@ -5,10 +5,10 @@ Walking straight at the ball, the player ends facing along its approach. In the 
 what the omnidirectional kick plays from where the robot stands (the ball straight ahead:
 -75 to +75 deg, but for a gap at -60), and 8 were asked beyond the flat-sole kick (1.52 to
 2.9 m), whose far kick first walks the ball to its spot: 6 were dropped for an opponent that
-came into the line meanwhile.
-Aimed, the walk ends with the planned kick's direction within ``tolerance_deg`` of the
-heading, or for a far kick with the ball at its spot and the heading along the kick, so that
-the kick is played from where the walk stops.
+came into the line meanwhile. Aimed, the walk ends with the planned kick's direction within
+``tolerance_deg`` of the heading, or for a far kick with the ball at its spot and the heading
+along the kick, so that the kick is played from where the walk stops. Off by default
+(configs/soccer.yaml `approach.aim`, with the measurements).
 
 Frames: the kick frame K (`behaviors.ball_approach`): origin at the ball on the ground, x
 axis along the planned kick's direction; poses (x, y m, theta rad). The robot frame is the
@@ -50,10 +50,10 @@ def aimed_approach_pose(ball_robot: np.ndarray, kick_direction_rad: float, ball_
 
     The end pose has the ball at one of `ball_spots` (robot frame, m: the stop distance
     straight ahead, or a far kick's spot ahead of either foot; the first unless another is
-    nearer the robot by more than TIE_M) and the kick direction (`kick_direction_rad`, robot frame) within
-    `tolerance_rad` of the heading; while the robot is more than `orbit.direct_within_deg` round the ball from it,
-    the waypoint lies on the orbit (`behaviors.ball_approach.waypoint`), so that the walk
-    never crosses the ball."""
+    nearer the robot by more than TIE_M) and the kick direction (`kick_direction_rad`, robot
+    frame) within `tolerance_rad` of the heading; while the robot is more than
+    `orbit.direct_within_deg` round the ball from it, the waypoint lies on the orbit
+    (`behaviors.ball_approach.waypoint`), so that the walk never crosses the ball."""
     return pose_from_waypoint(orbit, *_aimed_end(ball_robot, kick_direction_rad, ball_spots,
                                                  tolerance_rad))
 
