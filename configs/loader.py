@@ -16,6 +16,10 @@ CONFIG_DIR = Path(__file__).resolve().parent
 
 Model = TypeVar("Model", bound=BaseModel)
 
+# libyaml's parser when PyYAML was built with it (the PyPI wheels are): the same data, about ten
+# times faster than the pure-Python one, which took most of a match's start-up (68 files read).
+_SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 
 class ConfigError(ValueError):
     """A configuration file is missing, malformed, or does not match its schema."""
@@ -38,7 +42,7 @@ def load_yaml(path: Path) -> dict:
     if not path.is_file():
         raise ConfigError(f"{path}: no such config file")
     try:
-        data = yaml.safe_load(path.read_text())
+        data = yaml.load(path.read_text(), Loader=_SAFE_LOADER)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}" if mark else ""
