@@ -7,8 +7,8 @@ what the omnidirectional kick plays from where the robot stands (the ball straig
 2.9 m), whose far kick first walks the ball to its spot: 6 were dropped for an opponent that
 came into the line meanwhile. Aimed, the walk ends with the planned kick's direction within
 ``tolerance_deg`` of the heading, or for a far kick with the ball at its spot and the heading
-along the kick, so that the kick is played from where the walk stops. Off by default
-(configs/soccer.yaml `approach.aim`, with the measurements).
+along the kick, so that the kick is played from where the walk stops. On by default for
+passes and shots, not carries (configs/soccer.yaml `approach.aim`, with the measurements).
 
 Frames: the kick frame K (`behaviors.ball_approach`): origin at the ball on the ground, x
 axis along the planned kick's direction; poses (x, y m, theta rad). The robot frame is the

@@ -103,19 +103,18 @@ approach:
   # +75 deg with the ball straight ahead, but for a gap at -60), 8 were asked beyond the flat
   # kick (1.52 to 2.9 m) and walked to the far kick's spot first, and 6 were dropped for an
   # opponent in the line.
-  # Off: a trade. Aimed for passes (tree ce35d76) the default match (seed 0) completed 6 of 7
-  # passes, nearly straight ahead (-1 to +24 deg), but scored no goal (0-0, 1 shot; facing
-  # the ball 1-0, 1 of 1 passes); `bench match --half-duration 120` omni 4 - keyframe 6,
-  # passes 7 of 9 (facing, 9c57b6a: 6 - 4, 10 of 15); `bench pass --kickers omni` 18 of 21
-  # (19; misses at 3 m -90, +60, +90): three goals of issue 8 missed against one. Aimed for
-  # every kind, in an earlier form of the far kick's end pose: 2 - 2, 11 of 15, 17 shots (33);
-  # the drill 20 of 21; the default match (seed 0) 2-0 with 2 of 2 passes and 7 falls (1-0,
-  # 1 of 1, 13). Goals are few in these samples; the drill's 3 m passes decide its rate.
+  # On for passes and shots (tree aa40dbb): the default match (seed 0) 0-1 with 7 of 7
+  # passes completed and 1 shot (facing the ball: 1-0, 1 of 1), seed 1 0-0 with 8 of 10; `bench
+  # match --half-duration 120` omni 3 - keyframe 0 (3 wins, 7 draws), passes 11 of 12 against
+  # 2 of 2, 24 shots (facing, tree 9c57b6a: 6 - 4, 10 of 15, 33 shots). Tried: passes only
+  # (tree ce35d76): default match 0-0 with 6 of 7 passes, `bench match` 4 - 6, `bench pass`
+  # 18 of 21; every kind, carries too (an earlier form of the far kick's end pose): `bench
+  # match` 2 - 2, the default match 2-0 with 2 of 2 passes. Goals are few in these samples.
   aim:
-    enabled: false
+    enabled: true
     within_m: 1.0
     tolerance_deg: 35.0
-    kinds: [pass]
+    kinds: [pass, shot]
     ready_within_m: 0.04
     ready_within_deg: 10.0
     orbit: {orbit_radius_m: 0.3, direct_within_deg: 30.0, orbit_step_deg: 40.0}

@@ -453,10 +453,11 @@ def test_a_far_pass_is_walked_to_with_the_ball_at_the_far_kicks_spot(aimed):
 
 
 def test_only_the_kinds_of_kick_in_aim_kinds_are_aimed_for(aimed):
-    """With aim.kinds [pass], a carry (no teammate to pass to) is walked to facing the ball."""
+    """With aim.kinds [pass, shot] (configs/soccer.yaml), a carry (no teammate to pass to, the
+    goal out of range) is walked to facing the ball."""
     from agent.soccer_decision import SoccerDecision
 
-    assert aimed.approach.aim.kinds == ["pass"]
+    assert DRIBBLE not in aimed.approach.aim.kinds and PASS in aimed.approach.aim.kinds
     decision = SoccerDecision(aimed, 3, (0.0, 0.0, 0.0))
     alone = situation(ball=(0.8, 0.0), number=3)
     assert choose(alone, aimed.ball_play)[0].kind == DRIBBLE
