@@ -103,10 +103,12 @@ approach:
   # +75 deg with the ball straight ahead, but for a gap at -60), 8 were asked beyond the flat
   # kick (1.52 to 2.9 m) and walked to the far kick's spot first, and 6 were dropped for an
   # opponent in the line.
-  # On for passes and shots (tree aa40dbb): the default match (seed 0) 0-1 with 7 of 7
-  # passes completed and 1 shot (facing the ball: 1-0, 1 of 1), seed 1 0-0 with 8 of 10; `bench
+  # On for passes and shots (tree d33f266; aa40dbb's code with this config): the default match
+  # (seed 0) 0-1 with 7 of 7 passes completed and 1 shot (facing the ball: 1-0, 1 of 1), seed 1
+  # 0-0 with 8 of 10, seed 2 1-3 with 1 of 2 (facing: 0-1 with 2 of 5, 1-0 with 1 of 2); `bench
   # match --half-duration 120` omni 3 - keyframe 0 (3 wins, 7 draws), passes 11 of 12 against
-  # 2 of 2, 24 shots (facing, tree 9c57b6a: 6 - 4, 10 of 15, 33 shots). Tried: passes only
+  # 2 of 2, 24 shots (facing, tree 9c57b6a: 6 - 4, 10 of 15, 33 shots); `bench pass` 18 of 21,
+  # below its 0.9 (facing: 19 of 21; the misses are 3 m far kicks). Tried: passes only
   # (tree ce35d76): default match 0-0 with 6 of 7 passes, `bench match` 4 - 6, `bench pass`
   # 18 of 21; every kind, carries too (an earlier form of the far kick's end pose): `bench
   # match` 2 - 2, the default match 2-0 with 2 of 2 passes. Goals are few in these samples.
