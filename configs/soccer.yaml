@@ -106,12 +106,14 @@ approach:
   # On for passes and shots (tree d33f266; aa40dbb's code with this config): the default match
   # (seed 0) 0-1 with 7 of 7 passes completed and 1 shot (facing the ball: 1-0, 1 of 1), seed 1
   # 0-0 with 8 of 10, seed 2 1-3 with 1 of 2 (facing: 0-1 with 2 of 5, 1-0 with 1 of 2); `bench
-  # match --half-duration 120` omni 3 - keyframe 0 (3 wins, 7 draws), passes 11 of 12 against
-  # 2 of 2, 24 shots (facing, tree 9c57b6a: 6 - 4, 10 of 15, 33 shots); `bench pass` 18 of 21,
+  # match --half-duration 120` omni 3 - keyframe 0 (3 wins, 7 draws), passes omni 11 of 12,
+  # keyframe 2 of 2, 24 shots (facing, tree 9c57b6a: 6 - 4, 10 of 15, 33 shots; both teams'
+  # walks were changed, the keyframe team's until its handover); `bench pass` 18 of 21,
   # below its 0.9 (facing: 19 of 21; the misses are 3 m far kicks). Tried: passes only
   # (tree ce35d76): default match 0-0 with 6 of 7 passes, `bench match` 4 - 6, `bench pass`
-  # 18 of 21; every kind, carries too (an earlier form of the far kick's end pose): `bench
-  # match` 2 - 2, the default match 2-0 with 2 of 2 passes. Goals are few in these samples.
+  # 18 of 21; every kind, carries too (an earlier form of the far kick's end pose, not run
+  # since): `bench match` 2 - 2, the drill 20 of 21, the default match 2-0 with 2 of 2 passes.
+  # Goals are few in these samples.
   aim:
     enabled: true
     within_m: 1.0

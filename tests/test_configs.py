@@ -60,11 +60,41 @@ def test_out_of_range_value_is_named(tmp_path):
         load(SimSpec, _write(tmp_path, text))
 
 
-def test_malformed_yaml_and_missing_file(tmp_path):
-    with pytest.raises(ConfigError, match="malformed YAML at line"):
+@pytest.fixture(params=["libyaml", "python"])
+def yaml_parser(request, monkeypatch):
+    """The loader with libyaml's parser (where PyYAML has it) and with the pure-Python one it
+    falls back to."""
+    import yaml
+
+    import configs.loader as loader
+
+    if request.param == "python":
+        monkeypatch.setattr(loader, "_SAFE_LOADER", yaml.SafeLoader)
+    return loader._SAFE_LOADER
+
+
+def test_both_yaml_parsers_read_every_shipped_file_alike():
+    """libyaml's parser (fast) and PyYAML's own must give the same data for every file in
+    configs/: a machine without libyaml loads what the others load. (libyaml also takes a
+    tab after `key:`, which the Python parser refuses: no shipped file has one.)"""
+    import yaml
+
+    if not hasattr(yaml, "CSafeLoader"):
+        pytest.skip("PyYAML without libyaml")
+    files = sorted(CONFIG_DIR.rglob("*.yaml"))
+    assert files
+    for path in files:
+        text = path.read_text()
+        assert "\t" not in text, f"{path}: a tab (libyaml takes it, the Python parser does not)"
+        assert yaml.load(text, Loader=yaml.CSafeLoader) == yaml.load(text, Loader=yaml.SafeLoader), path
+
+
+def test_malformed_yaml_and_missing_file(tmp_path, yaml_parser):
+    with pytest.raises(ConfigError, match="malformed YAML at line 3"):
         load(FieldSpec, _write(tmp_path, "name: spl\nlength: [9.0\n"))
     with pytest.raises(ConfigError, match="no such config file"):
         load(FieldSpec, tmp_path / "absent.yaml")
+    assert load(FieldSpec, CONFIG_DIR / "field" / "spl.yaml").name == "spl"
 
 
 def test_stand_posture_must_name_every_joint(tmp_path):

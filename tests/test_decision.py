@@ -23,7 +23,8 @@ def spec() -> SoccerSpec:
 
 @pytest.fixture(scope="module")
 def aimed(spec) -> SoccerSpec:
-    """The config with the aimed approach (approach.aim) enabled."""
+    """The config with the aimed approach (approach.aim) enabled, as configs/soccer.yaml ships
+    it: the tests of the aim do not depend on the shipped default."""
     a = spec.approach
     return spec.model_copy(update={"approach": a.model_copy(update={
         "aim": a.aim.model_copy(update={"enabled": True})})})
@@ -367,7 +368,7 @@ def test_the_walk_to_the_ball_ends_turned_toward_the_kick_it_plans(aimed, monkey
     requests = []
     behaviors = SimpleNamespace(request=lambda name, **kwargs: requests.append((name, kwargs)))
     # a teammate open 2 m to the robot's left: the pass is 90 deg off the heading
-    disabled = a.aim.model_copy(update={"enabled": False})  # as in configs/soccer.yaml
+    disabled = a.aim.model_copy(update={"enabled": False})  # aim switched off
     for ball_x, aimed_spec, aims in ((0.8, a.aim, True), (1.5, a.aim, False), (0.8, None, False),
                                      (0.8, disabled, False)):
         ball = np.array([ball_x, 0.0])
@@ -453,14 +454,44 @@ def test_a_far_pass_is_walked_to_with_the_ball_at_the_far_kicks_spot(aimed):
 
 
 def test_only_the_kinds_of_kick_in_aim_kinds_are_aimed_for(aimed):
-    """With aim.kinds [pass, shot] (configs/soccer.yaml), a carry (no teammate to pass to, the
-    goal out of range) is walked to facing the ball."""
+    """With aim.kinds [pass, shot], a carry (no teammate to pass to, the goal out of range) is
+    walked to facing the ball."""
     from agent.soccer_decision import SoccerDecision
 
-    assert DRIBBLE not in aimed.approach.aim.kinds and PASS in aimed.approach.aim.kinds
-    decision = SoccerDecision(aimed, 3, (0.0, 0.0, 0.0))
+    a = aimed.approach
+    local = aimed.model_copy(update={"approach": a.model_copy(update={
+        "aim": a.aim.model_copy(update={"kinds": [PASS, SHOT]})})})
+    decision = SoccerDecision(local, 3, (0.0, 0.0, 0.0))
     alone = situation(ball=(0.8, 0.0), number=3)
     assert choose(alone, aimed.ball_play)[0].kind == DRIBBLE
     assert decision._approach_aim(alone, 0.8) is None
     passing = situation(ball=(0.8, 0.0), mates=[mate(2, (0.8, 2.0))], number=3)
     assert decision._approach_aim(passing, 0.8).kind == PASS
+    shooting = situation(pose=(2.6, 0.0, 0.0), ball=(3.4, 0.0), number=3)
+    assert decision._approach_aim(shooting, 0.8).kind == SHOT
+
+
+def test_a_shot_is_walked_to_like_a_pass_of_its_power(aimed):
+    """A shot kicked beyond the flat-sole kick (its distance_m: shot_power_margin times the
+    way to the goal point) ends its walk with the ball at the far kick's spot, heading along
+    the shot; a nearer one with the ball stop_distance_m ahead, within aim.tolerance_deg."""
+    from agent.soccer_decision import SoccerDecision
+    from configs.kick_schema import KickSpec
+
+    reposition = load(KickSpec, CONFIG_DIR / "kick.yaml").reposition
+    long, a = reposition.long_kick, aimed.approach
+    for ball_x, far in ((2.9, True), (3.7, False)):  # the goal line at x 4.5
+        s = situation(pose=(ball_x - 0.5, 0.0, 0.0), ball=(ball_x, 0.0), number=3)
+        decision = SoccerDecision(aimed, 3, (0.0, 0.0, 0.0), "omni", reposition)
+        decision._aim = decision._approach_aim(s, 0.5)
+        assert decision._aim is not None and decision._aim.kind == SHOT
+        assert (decision._aim.distance_m > long.beyond_m) == far
+        direction, spots, tolerance = decision._aimed_end_inputs(np.array([0.5, 0.0]), s)
+        target = decision._aim.target
+        assert direction == pytest.approx(math.atan2(target[1], target[0] - ball_x))
+        if far:
+            x, y = long.ball_spot
+            assert spots == [(x, y), (x, -y)] and tolerance == 0.0
+        else:
+            assert spots == [(a.stop_distance_m, 0.0)]
+            assert tolerance == pytest.approx(math.radians(a.aim.tolerance_deg))
