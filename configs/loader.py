@@ -18,6 +18,8 @@ Model = TypeVar("Model", bound=BaseModel)
 
 # libyaml's parser when PyYAML was built with it (the PyPI wheels are): the same data, about ten
 # times faster than the pure-Python one, which took most of a match's start-up (68 files read).
+# It also takes a tab after `key:`, which the Python parser refuses: tests/test_configs.py keeps
+# the shipped files alike under both.
 _SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
