@@ -9,7 +9,8 @@ import numpy as np
 
 from behaviors.ball_approach import pose_from_waypoint, robot_in_kick_frame
 from behaviors.base import BehaviorManager
-from behaviors.kick.reposition import Reposition, for_foot, plan_reposition
+from behaviors.kick.reposition import (Reposition, for_foot, long_kick_foot, long_kick_spot,
+                                       plan_reposition)
 from behaviors.walk.footsteps import wrap_angle
 from configs.keyframe_schema import SteadySpec
 from configs.kick_schema import LongKickSpec, RepositionSpec
@@ -197,9 +198,12 @@ class KickOnce(KickDecision):
             return None if tolerance is None else self._spot_correction(world, long)
         direction = self._direction_now()
         if abs(direction) <= long.within_deg:
-            walk = plan_reposition(self.reposition, world.ball.position, direction,
-                                   self._kick_foot or self.foot, spot_right=long.ball_spot,
-                                   tolerance_m=tolerance)
+            foot = long_kick_foot(self.reposition, direction, self._kick_foot or self.foot)
+            walk = plan_reposition(self.reposition, world.ball.position, direction, foot,
+                                   spot_right=long.ball_spot, tolerance_m=tolerance,
+                                   min_inward_deg=-long.within_deg)
+            if walk is None and foot != "auto" and self._near_spot(world, direction, foot):
+                self._kick_foot = foot  # at that foot's spot already: kick with it
             return None if walk is None else (walk, tolerance)
         if long.turn_to_deg is None:
             return None
@@ -207,6 +211,12 @@ class KickOnce(KickDecision):
                                self._kick_foot or self.foot, max_direction_deg=long.turn_to_deg,
                                spot_right=long.ball_spot)
         return None if walk is None else (walk, tolerance)
+
+    def _near_spot(self, world: WorldModel, direction_deg: float, foot: str) -> bool:
+        """The ball lies within the reposition walk's tolerance of `foot`'s far kick spot."""
+        spot = long_kick_spot(self.reposition, direction_deg, foot)
+        offset = np.asarray(world.ball.position[:2], float) - spot
+        return float(np.hypot(*offset)) <= (self.reposition.position_tolerance_m or 0.0)
 
     def _spot_correction(self, world: WorldModel, long: LongKickSpec
                          ) -> tuple[Reposition, float] | None:

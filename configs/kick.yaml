@@ -313,3 +313,17 @@ reposition:
     # 7 with the 2 cm walk too, and the 1 cm walks took them 9 to 14 s instead of 6 to 11.
     spot_tolerance_m: 0.01
     spot_tolerance_beyond_m: 2.4
+    # A ball left off the spot is met as at the spot: the Lean shifts the CoM target (and the
+    # hips with it) along the support sole by the ball's offset ahead or behind (the flat
+    # kicks keep com_offset_m). One kick each, 2.9 m asked from where the robot stands
+    # (`kick --ball X,-0.05 --direction 0 --distance 2.9 --no-walk --seed K`, the shift forced
+    # through com_offset_m), without / with the shift: x 0.16 2.77 / 3.02, 2.89, 2.91 m (K 0, 1,
+    # 2); 0.17 2.34 / 3.06, 3.07, 2.85; 0.18 - / 2.95; 0.14 2.67, 2.45 (K 1, 2) / 2.73, 2.95,
+    # 3.02; at 0.13 shifted 2 cm back the raise would touch the ball (refused), hence 1 cm.
+    lean_to_spot: {ahead_max_m: 0.03, behind_max_m: 0.01}
+    # Kicked toward its support foot the far kick loses distance fast, away from it slowly
+    # (one kick each from the spot, `kick --ball 0.15,-0.05 --distance 2.9 --foot right
+    # --no-walk --direction D`, seed 0; inward positive): -15: 2.09 m (seed 1: 1.77), -9:
+    # 2.91 (2.73), -5: 3.00, +2.5: 2.81, +5: 2.64, +9: 2.24; at -20 no path. Within within_deg
+    # the walk goes to the foot for which the kick goes outward; within this, to either.
+    inward_within_deg: 2.5

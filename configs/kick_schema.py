@@ -206,6 +206,16 @@ class BallSpot(Strict):
     y: float
 
 
+class LeanToSpotSpec(Strict):
+    """How far the far kick's Lean may shift the CoM target along the support sole's x axis
+    toward a ball found ahead of or behind `LongKickSpec.ball_spot` (m)."""
+
+    ahead_max_m: float = Field(ge=0, le=0.05, description="shift forward, for a ball ahead of "
+                               "the spot, at most this (m)")
+    behind_max_m: float = Field(ge=0, le=0.05, description="shift back, for a ball behind the "
+                                "spot, at most this (m)")
+
+
 class LongKickSpec(Strict):
     """A kick asked farther than `beyond_m` first walks so that the ball lies at `ball_spot`;
     within `within_deg` of straight ahead the walk keeps the heading, farther to a side it also
@@ -230,6 +240,13 @@ class LongKickSpec(Strict):
     spot_tolerance_beyond_m: float = Field(default=0.0, ge=0, description=(
         "spot_tolerance_m holds for kicks asked farther than this (m); nearer far kicks walk "
         "with the reposition walk's tolerance and once"))
+    inward_within_deg: float | None = Field(default=None, ge=0, description=(
+        "a far kick within within_deg of straight ahead is kicked by the foot for which it "
+        "goes outward (away from the support foot), or straight, unless it is within this "
+        "of straight ahead, where either foot may (None: either foot always)"))
+    lean_to_spot: LeanToSpotSpec | None = Field(default=None, description=(
+        "the far kick's Lean shifts the CoM (and the hips with it) toward a ball left off "
+        "ball_spot, so that the leg meets it as at the spot (None: no shift)"))
 
     @model_validator(mode="after")
     def _turn_within_the_straight_range(self) -> "LongKickSpec":

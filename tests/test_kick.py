@@ -919,3 +919,49 @@ def test_the_pelvis_turn_settles_the_support_legs_yaw_along_a_cross_kick(lean, s
                                         p.yaw_iterations, anchor=anchor)
             worst = max(worst, abs(solved.legs.left.yaw_error_rad))
     assert math.degrees(worst) < 0.3
+
+
+def test_a_far_kick_leans_toward_a_ball_off_its_spot_within_its_limits(spec, body):
+    """The far kick's Lean shifts the CoM target along the support sole by the ball's offset
+    from its spot (reposition.long_kick.lean_to_spot), up to its limits; flat kicks do not."""
+    from behaviors.kick.omni_kick import OmniKick
+    from behaviors.kick.reposition import long_kick_spot
+
+    long = spec.reposition.long_kick
+    limits = long.lean_to_spot
+    kick = OmniKick(spec, body, BALL_RADIUS)
+    kick.support, kick.direction_robot = "left", 0.0
+    kick.robot_in_s = transform(rot_z(0.05), [-0.01, 0.05, 0.0])
+    spot = long_kick_spot(spec.reposition, 0.0, "right")
+
+    def lean_for(ahead_m: float, distance_m: float | None) -> float:
+        kick.distance_m = distance_m
+        ball_robot = np.array([spot[0] + ahead_m, spot[1], 0.0, 1.0])
+        shift = kick._lean_to_spot(kick.robot_in_s @ ball_robot)
+        assert shift[1] == 0.0
+        return float(shift[0])
+
+    far = long.beyond_m + 1.0
+    assert lean_for(0.015, far) == pytest.approx(0.015 * math.cos(0.05), abs=1e-4)
+    assert lean_for(-0.005, far) == pytest.approx(-0.005 * math.cos(0.05), abs=1e-4)
+    assert lean_for(0.2, far) == pytest.approx(limits.ahead_max_m)
+    assert lean_for(-0.2, far) == pytest.approx(-limits.behind_max_m)
+    assert lean_for(0.02, long.beyond_m) == 0.0 and lean_for(0.02, None) == 0.0
+
+
+def test_the_plan_balances_its_checked_postures_on_the_com_target_given(lean, spec, body,
+                                                                      stand_angles):
+    """A CoM target shifted 2 cm forward moves the checked kick postures' pelvis forward (the
+    plan's timing is fitted on those postures, as they will be executed)."""
+    planner, posture, home = lean
+    ball = np.array([0.16, -0.10, BALL_RADIUS])
+    shifted_target = planner.com_target("left") + np.array([0.02, 0.0])
+    pelvis = posture.pelvis.copy()
+    shifted = body.solve("left", pelvis, home, stand_angles, shifted_target)
+    plans = [planner.plan("left", p.pelvis, home, p.joints, ball, 0.0, spec.table1, com)
+             for p, com in ((posture, None), (shifted, shifted_target))]
+    assert not any(isinstance(p, Refusal) for p in plans), plans
+    assert np.allclose(plans[0].com_target, planner.com_target("left"))
+    assert np.allclose(plans[1].com_target, shifted_target)
+    forward = [b[0, 3] - a[0, 3] for a, b in zip(plans[0].kick_pelvises, plans[1].kick_pelvises)]
+    assert 0.015 < min(forward) and max(forward) < 0.04, np.round(forward, 4)

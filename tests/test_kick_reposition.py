@@ -296,3 +296,37 @@ def test_a_given_spot_is_the_right_foots_and_mirrored_for_the_left(spec):
         walk = plan_reposition(spec.reposition, ball, 0.0, foot, spot_right=(0.15, -0.05))
         assert np.allclose(walk.ball_spot, [0.15, y])
         assert np.allclose(walk.walk[:2], ball - walk.ball_spot)
+
+
+def test_a_far_kick_to_a_side_is_walked_to_with_the_foot_it_goes_outward_for(spec):
+    """Within `within_deg`, a far kick more than `inward_within_deg` to a side walks to the
+    spot of the foot for which it goes away from the support foot (a kick toward it loses
+    distance fast), nearer straight ahead to the nearer spot; a ball already at the outward
+    foot's spot is kicked by that foot without a walk."""
+    from types import SimpleNamespace
+
+    from agent.kick_decision import KickOnce
+    from behaviors.kick.reposition import for_foot, long_kick_foot
+
+    long = spec.reposition.long_kick
+    assert 0 < long.inward_within_deg < long.within_deg
+    side = 0.5 * (long.inward_within_deg + long.within_deg)
+    assert long_kick_foot(spec.reposition, side) == "left"
+    assert long_kick_foot(spec.reposition, -side) == "right"
+    assert long_kick_foot(spec.reposition, 0.5 * long.inward_within_deg) == "auto"
+    assert long_kick_foot(spec.reposition, side, "right") == "right"  # a foot asked for stays
+
+    def decided(ball_xy, direction_deg):
+        decision = KickOnce(direction_deg, long.beyond_m + 0.5, "auto", 0.4, 0.02,
+                            reposition=spec.reposition)
+        world = SimpleNamespace(ball=SimpleNamespace(known=True, speed=0.0,
+                                                     position=np.array([*ball_xy, 0.042])))
+        return decision, decision._long_kick_walk(world)
+
+    at_right_spot = for_foot(long.ball_spot, "right")
+    _, (walk, _) = decided(at_right_spot + [0.0, 0.01], side)  # nearer the right foot's spot
+    assert walk.foot == "left"
+    _, (walk, _) = decided(at_right_spot + [0.03, 0.0], 0.5 * long.inward_within_deg)
+    assert walk.foot == "right"
+    decision, planned = decided(for_foot(long.ball_spot, "left"), side)
+    assert planned is None and decision._kick_foot == "left"

@@ -24,6 +24,7 @@ from behaviors.kick.phases import (SINGLE_SUPPORT, Phase, inverse_time_law, next
                                    time_law)
 from behaviors.kick.planner import KickPlan, KickPlanner, Refusal, raise_anchor_weight
 from behaviors.kick.power import table1_for
+from behaviors.kick.reposition import long_kick_spot
 from behaviors.motion.bezier import BezierCurve, CompositePath
 from behaviors.motion.stability import StabilityController, StabilityLimits, ankle_strategy
 from behaviors.stand import minimum_jerk
@@ -56,6 +57,7 @@ class KickLog:
     touchdown_s: float | None = None  # when the foot met the ground early in UnRaise
     # cycles whose posture had HipYawPitch at an edge of its window (what its motor can reach)
     hip_yaw_pitch_held: int = 0
+    lean_to_spot_m: float = 0.0  # the far kick's CoM shift toward a ball off its spot (S x)
 
 
 class OmniKick(Behavior):
@@ -139,16 +141,35 @@ class OmniKick(Behavior):
         lean_pelvis = self.pelvis_start.copy()
         lean_pelvis[2, 3] = self.spec.phases.pelvis_height_m
         self.com_start = self.body.com_xy(self.start_joints, self.pelvis_start)
-        self.com_target = self.planner.com_target(support)
+        ball = self._ball_in_s(world, self._time_to_contact())
+        lean_to_spot = self._lean_to_spot(ball)
+        self.log.lean_to_spot_m = float(lean_to_spot[0])
+        self.com_target = self.planner.com_target(support) + lean_to_spot
         self.lean = self.body.solve(support, lean_pelvis, self.home, self.start_joints,
                                     self.com_target, p.com_iterations, p.yaw_iterations)
         plan = self.planner.plan(support, self.lean.pelvis, self.home, self.lean.joints,
-                                 self._ball_in_s(world, self._time_to_contact()),
-                                 self._direction_in_s(), self.table1)
+                                 ball, self._direction_in_s(), self.table1, self.com_target)
         if isinstance(plan, Refusal):
             return plan
         self.plan = self.log.plan = plan
         return None
+
+    def _lean_to_spot(self, ball_s: np.ndarray) -> np.ndarray:
+        """The shift (S, m) of the CoM target, and with it of the hips, that a far kick makes
+        toward a ball found ahead of or behind its spot (`reposition.long_kick.lean_to_spot`),
+        along the support sole's x axis: its swung sole was optimised with the ball at the
+        spot, and 1 cm ahead of it, its leg stretched nearer the knee's and ankle's limits,
+        it went 2.5 m instead of 2.9 (configs/kick.yaml). Zero for other kicks."""
+        long = self.spec.reposition.long_kick
+        if (long is None or long.lean_to_spot is None or self.distance_m is None
+                or self.distance_m <= long.beyond_m):
+            return np.zeros(2)
+        spot = long_kick_spot(self.spec.reposition, math.degrees(self.direction_robot),
+                              other(self.support))
+        spot_s = self.robot_in_s @ np.array([spot[0], spot[1], 0.0, 1.0])
+        ahead = float(ball_s[0] - spot_s[0])
+        lean = long.lean_to_spot
+        return np.array([float(np.clip(ahead, -lean.behind_max_m, lean.ahead_max_m)), 0.0])
 
     def _table1_for(self, kicking: str) -> Table1:
         """Table 1 for this kick's direction and distance, kicked with the `kicking` foot."""
@@ -396,7 +417,8 @@ class OmniKick(Behavior):
         if moved < self.spec.planning.replan_threshold_m:
             return
         plan = self.planner.plan(self.support, self.lean.pelvis, self.home, self.lean.joints,
-                                 predicted, self._direction_in_s(), self.table1)
+                                 predicted, self._direction_in_s(), self.table1,
+                                 self.com_target)
         if isinstance(plan, Refusal):
             self._abort(f"the ball moved {100 * moved:.0f} cm and is out of reach: {plan.reason}",
                         world.time_s)

@@ -81,6 +81,9 @@ class KickPlan:
     # to its kicking yaw and back (configs/kick.yaml phases.raise_turn, return_turn).
     raise_turn: tuple[float, float]
     return_turn: tuple[float, float]
+    # Where the CoM's ground projection is kept in single support (S, m): every checked
+    # posture is balanced on it, as the executed ones are.
+    com_target: np.ndarray = field(kw_only=True)
     check_margin_m: float = 0.0
     raise_ball_margin_m: float = 0.0  # kept beside the ball on the way to the curve's start
     notes: list[str] = field(default_factory=list)
@@ -259,9 +262,12 @@ class KickPlanner:
         return centre + np.array([dx, dy if support == "left" else -dy])
 
     def plan(self, support: str, pelvis: np.ndarray, kick_sole: np.ndarray, joints: np.ndarray,
-             ball: np.ndarray, direction: float, table1: Table1) -> KickPlan | Refusal:
+             ball: np.ndarray, direction: float, table1: Table1,
+             com_target: np.ndarray | None = None) -> KickPlan | Refusal:
         """Plan a kick of the ball at `ball` (S, m) toward `direction` (rad, S) with the foot
-        that is not `support`, from the pelvis and kicking sole poses given (S)."""
+        that is not `support`, from the pelvis and kicking sole poses given (S), the CoM kept
+        at `com_target` (S, m; default :meth:`com_target`)."""
+        com = self.com_target(support) if com_target is None else np.asarray(com_target, float)
         refusal = self._refuse_early(support, ball)
         if refusal is not None:
             return refusal
@@ -289,7 +295,8 @@ class KickPlanner:
             for fo in candidates:
                 for shift in shifts:
                     shifted = scaled.model_copy(update={"strike_shift_m": shift})
-                    plan = self._plan_with(support, kick_sole, ball, direction, shifted, fo, start_yaw)
+                    plan = self._plan_with(support, kick_sole, ball, direction, shifted, fo,
+                                           start_yaw, com)
                     if (fo, shift) not in contact_problems:
                         contact_problems[fo, shift] = self._check_contact(plan, pelvis, joints)
                     problem = contact_problems[fo, shift] or self._check_and_route(plan, pelvis, joints)
@@ -347,8 +354,11 @@ class KickPlanner:
         return None
 
     def _plan_with(self, support: str, kick_sole: np.ndarray, ball: np.ndarray, direction: float,
-                   table1: Table1, fo: float, start_yaw: float) -> KickPlan:
+                   table1: Table1, fo: float, start_yaw: float,
+                   com_target: np.ndarray | None = None) -> KickPlan:
         kick_side = other(support)
+        if com_target is None:
+            com_target = self.com_target(support)
         strike = strike_point(self.body.soles[kick_side], fo, self.face_height,
                               table1.strike_shift_m, 1.0 if kick_side == "right" else -1.0)
         curve, contact = kick_curve(ball, direction, table1, DEGREES[self.spec.curve],
@@ -366,7 +376,8 @@ class KickPlanner:
         return KickPlan(support, fo, foot_yaw, start_yaw, strike, curve, raise_curve,
                         return_curve, contact, np.asarray(ball, float), direction, table1,
                         kick_timing=KickTiming.of_time_law(self.spec.time_law),
-                        raise_turn=tuple(ph.raise_turn), return_turn=tuple(ph.return_turn))
+                        raise_turn=tuple(ph.raise_turn), return_turn=tuple(ph.return_turn),
+                        com_target=np.asarray(com_target, float))
 
     def _carry_routes(self, start: np.ndarray, end: np.ndarray, ball: np.ndarray,
                       kick_side: str, support: str, forward_first: bool = True
@@ -426,7 +437,7 @@ class KickPlanner:
             t = plan.kick_parameter(float(s))
             posture = self.body.solve(plan.support, plan.kick_warm_start(t),
                                       plan.sole_on_kick_curve(t), joints,
-                                      self.com_target(plan.support), p.com_iterations,
+                                      plan.com_target, p.com_iterations,
                                       p.yaw_iterations, anchor=plan.strike_offset)
             path.append(posture.joints)
         return np.array(path)
@@ -631,7 +642,7 @@ class KickPlanner:
         where others do no better.
         `keep_pelvises` False: a look at the kick curve that does not set its warm starts."""
         p = self.spec.planning
-        target = self.com_target(plan.support)
+        target = plan.com_target
         if max_tilts_deg is None:
             max_tilts_deg = np.full(len(poses), p.max_carry_tilt_deg)
         current, worst = pelvis, np.inf

@@ -81,10 +81,33 @@ def ball_spot(spec: RepositionSpec, direction_deg: float, foot: str) -> np.ndarr
     return for_foot((x, y), foot)
 
 
+def long_kick_spot(spec: RepositionSpec, direction_deg: float, foot: str) -> np.ndarray:
+    """Where the far kick (`spec.long_kick`) wants the ball for `foot` (robot frame, m): its
+    own `ball_spot` (mirrored for the left foot), else the direction's spot."""
+    long = spec.long_kick
+    if long is None or long.ball_spot is None:
+        return ball_spot(spec, direction_deg, foot)
+    return for_foot(long.ball_spot, foot)
+
+
+def long_kick_foot(spec: RepositionSpec, direction_deg: float, foot: str = "auto") -> str:
+    """The foot a far kick toward `direction_deg` (robot frame) is walked to: `foot` unless it
+    is 'auto'; then, beyond `long_kick.inward_within_deg` of straight ahead, the foot for which
+    the kick goes outward (a kick toward the support foot swings the sole across the body and
+    loses distance fast: 2.9 m asked, 2.64 m at 5 deg inward, 3.00 at 5 deg outward,
+    configs/kick.yaml); else 'auto'."""
+    long = spec.long_kick
+    if foot != "auto" or long is None or long.inward_within_deg is None \
+            or abs(direction_deg) <= long.inward_within_deg:
+        return foot
+    return "left" if direction_deg > 0 else "right"
+
+
 def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg: float,
                     foot: str = "auto", max_direction_deg: float | None = None,
                     spot_right: tuple[float, float] | None = None,
-                    tolerance_m: float | None = None) -> Reposition | None:
+                    tolerance_m: float | None = None,
+                    min_inward_deg: float | None = None) -> Reposition | None:
     """The shortest walk that puts the ball (robot frame, m) at a kicking foot's spot, keeping
     the heading; with `foot` 'auto' either foot may kick, but only for kicks at least
     `min_inward_deg` toward its support foot. A kick more than `max_direction_deg` to a side
@@ -93,18 +116,20 @@ def plan_reposition(spec: RepositionSpec, ball_robot: np.ndarray, direction_deg:
     `max_walk_m` (`max_turn_walk_m` when it turns), or shorter than the walk's position
     tolerance (the ball is already at a spot: walking cannot help). `max_direction_deg`
     replaces the spec's (a far kick turns until it goes nearly straight), `spot_right` (the
-    right foot's, mirrored for the left) the direction's ball spot and `tolerance_m` the
-    walk's position tolerance."""
+    right foot's, mirrored for the left) the direction's ball spot, `tolerance_m` the
+    walk's position tolerance and `min_inward_deg` the spec's (a far kick goes a little
+    outward)."""
     if not math.isfinite(direction_deg):
         raise ValueError(f"direction_deg must be a finite number, got {direction_deg!r}")
     max_direction_deg = spec.max_direction_deg if max_direction_deg is None else max_direction_deg
+    min_inward_deg = spec.min_inward_deg if min_inward_deg is None else min_inward_deg
     turn_deg = math.copysign(max(0.0, abs(direction_deg) - max_direction_deg), direction_deg)
     kick_deg = direction_deg - turn_deg
     feet = FEET if foot == "auto" else (foot,)
     ball = np.asarray(ball_robot, float)[:2]
     options = []
     for kicking in feet:
-        if inward_deg(kick_deg, kicking) < spec.min_inward_deg:
+        if inward_deg(kick_deg, kicking) < min_inward_deg:
             continue  # that foot's workspace for the kick is too small to walk to
         spot = (ball_spot(spec, kick_deg, kicking) if spot_right is None
                 else for_foot(spot_right, kicking))
