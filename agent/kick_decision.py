@@ -222,10 +222,9 @@ class KickOnce(KickDecision):
                          ) -> tuple[Reposition, float] | None:
         """A second walk, keeping the heading the robot has now, when the far kick's walk left
         the ball farther than `long.spot_tolerance_m` from its spot (the walk stops within
-        it, but its last steps move the robot on by 1 to 4 cm): from 1-2 cm too far ahead the
-        far kick's Kick phase is slowed for the joints' speed limits and the ball rolls
-        2.0 to 2.3 m instead of 2.8 (configs/kick.yaml; measured while the whole phase was
-        stretched)."""
+        it, but its last steps move the robot on by 1 to 4 cm): the kick's Lean makes up
+        for a ball up to 3 cm ahead of the spot or 1 cm behind it (`long_kick.lean_to_spot`),
+        not for more (configs/kick.yaml)."""
         tolerance = long.spot_tolerance_m
         if (tolerance is None or not self._long_walked or self._kick_foot is None
                 or len(self.walks) >= self.reposition.attempts):

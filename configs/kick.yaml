@@ -303,23 +303,22 @@ reposition:
     within_deg: 10.0
     turn_to_deg: 0.0
     ball_spot: [0.15, -0.05]
-    # One kick each, 2.8 m asked, over a 1 cm grid: 2.4 to 2.9 m within 1 cm of the spot, but
-    # 1.9 to 2.3 m with the ball at x 0.17 to 0.18 (the Kick phase lengthened from 0.16 to
-    # 0.20-0.24 s for the joints' speed limits; measured while the whole phase was stretched). The walks of `bench pass` at 3 m (seed 0), 2 cm
-    # tolerance, left it at x 0.163 to 0.188, and the passes stopped 0.4 to 1.0 m short. The
-    # far kick's walks stop within this, and a ball left farther off is walked to again (the
-    # last steps carry the robot on by 1 to 4 cm): 3 m passes 5 of 7, 2 m 7 of 7. Only for
-    # kicks asked beyond spot_tolerance_beyond_m: the 2 m passes (1.98 to 2.2 m asked) went 7 of
-    # 7 with the 2 cm walk too, and the 1 cm walks took them 9 to 14 s instead of 6 to 11.
-    spot_tolerance_m: 0.01
+    # Without lean_to_spot (below) the far kick's distance fell off within centimetres of the
+    # spot (one kick each, 2.8 m asked: 1.9 to 2.3 m with the ball at x 0.17 to 0.18, the Kick
+    # phase slowed for the joints' speed limits), and its walks stopped within 1 cm of it,
+    # walking again when the last steps had carried the robot on (by 1 to 4 cm). With the
+    # lean a walk within 2 cm serves: `bench pass --kickers omni --seed K`, K = 0, 1, 2: 19,
+    # 19, 20 of 21 passes, 7.3 to 7.8 s to the kick, against 18, 19, 19 and 8.4 to 9.1 s
+    # with 1 cm (tree ad6c268). Only for kicks asked beyond spot_tolerance_beyond_m; nearer
+    # far kicks walk once, with the reposition walk's tolerance.
+    spot_tolerance_m: 0.02
     spot_tolerance_beyond_m: 2.4
     # A ball left off the spot is met as at the spot: the Lean shifts the CoM target (and the
     # hips with it) along the support sole by the ball's offset ahead or behind (the flat
-    # kicks keep com_offset_m). One kick each, 2.9 m asked from where the robot stands
-    # (`kick --ball X,-0.05 --direction 0 --distance 2.9 --no-walk --seed K`, the shift forced
-    # through com_offset_m), without / with the shift: x 0.16 2.77 / 3.02, 2.89, 2.91 m (K 0, 1,
-    # 2); 0.17 2.34 / 3.06, 3.07, 2.85; 0.18 - / 2.95; 0.14 2.67, 2.45 (K 1, 2) / 2.73, 2.95,
-    # 3.02; at 0.13 shifted 2 cm back the raise would touch the ball (refused), hence 1 cm.
+    # kicks keep com_offset_m). `kick --ball X,-0.05 --direction 0 --distance 2.9 --no-walk
+    # --seed K`, K = 0 and 1, without / with the shift: x 0.14 2.71, 2.67 / 2.89, 2.84 m; 0.16
+    # 2.77, 2.59 / 2.86, 2.78; 0.17 2.34, 2.29 / 2.95, 2.95; 0.18 1.90, 1.93 / 2.95, 2.92. With
+    # the ball at 0.13 and the CoM 2 cm back the raise would touch the ball (refused): 1 cm.
     lean_to_spot: {ahead_max_m: 0.03, behind_max_m: 0.01}
     # Kicked toward its support foot the far kick loses distance fast, away from it slowly
     # (one kick each from the spot, `kick --ball 0.15,-0.05 --distance 2.9 --foot right
