@@ -156,8 +156,12 @@ class KickOnce(KickDecision):
         if refused is not None and self.reposition is not None and self.reposition.enabled \
                 and len(self.walks) < self.reposition.attempts and world.ball.known \
                 and world.ball.speed <= self.reposition.max_ball_speed_mps:
+            # after the far kick's walk its foot may kick outward, which the direction's
+            # spots do not take (min_inward_deg): walk it to the nearest one it may
+            outward_ok = (-self.reposition.long_kick.within_deg
+                          if self._long_walked and self.reposition.long_kick is not None else None)
             walk = plan_reposition(self.reposition, world.ball.position, self._direction_now(),
-                                   self._kick_foot or self.foot)
+                                   self._kick_foot or self.foot, min_inward_deg=outward_ok)
             if walk is None and self.walks and not self._long_walked \
                     and self.reposition.retry_tolerance_m is not None:
                 # the last walk left the ball within its tolerance of a spot whose feasible
@@ -198,12 +202,18 @@ class KickOnce(KickDecision):
             return None if tolerance is None else self._spot_correction(world, long)
         direction = self._direction_now()
         if abs(direction) <= long.within_deg:
-            foot = long_kick_foot(self.reposition, direction, self._kick_foot or self.foot)
+            asked = self._kick_foot or self.foot
+            foot = long_kick_foot(self.reposition, direction, asked)
             walk = plan_reposition(self.reposition, world.ball.position, direction, foot,
                                    spot_right=long.ball_spot, tolerance_m=tolerance,
                                    min_inward_deg=-long.within_deg)
-            if walk is None and foot != "auto" and self._near_spot(world, direction, foot):
-                self._kick_foot = foot  # at that foot's spot already: kick with it
+            if walk is None and foot != asked:
+                if self._near_spot(world, direction, foot, tolerance):
+                    self._kick_foot = foot  # at that foot's spot already: kick with it
+                    return None
+                # that foot's spot is out of the walk's range: the nearer one, kicked inward
+                walk = plan_reposition(self.reposition, world.ball.position, direction, asked,
+                                       spot_right=long.ball_spot, tolerance_m=tolerance)
             return None if walk is None else (walk, tolerance)
         if long.turn_to_deg is None:
             return None
@@ -212,19 +222,23 @@ class KickOnce(KickDecision):
                                spot_right=long.ball_spot)
         return None if walk is None else (walk, tolerance)
 
-    def _near_spot(self, world: WorldModel, direction_deg: float, foot: str) -> bool:
-        """The ball lies within the reposition walk's tolerance of `foot`'s far kick spot."""
+    def _near_spot(self, world: WorldModel, direction_deg: float, foot: str,
+                   tolerance_m: float | None) -> bool:
+        """The ball lies within `tolerance_m` (None: the reposition walk's) of `foot`'s far
+        kick spot."""
         spot = long_kick_spot(self.reposition, direction_deg, foot)
         offset = np.asarray(world.ball.position[:2], float) - spot
-        return float(np.hypot(*offset)) <= (self.reposition.position_tolerance_m or 0.0)
+        tolerance = self.reposition.position_tolerance_m if tolerance_m is None else tolerance_m
+        return float(np.hypot(*offset)) <= (tolerance or 0.0)
 
     def _spot_correction(self, world: WorldModel, long: LongKickSpec
                          ) -> tuple[Reposition, float] | None:
         """A second walk, keeping the heading the robot has now, when the far kick's walk left
         the ball farther than `long.spot_tolerance_m` from its spot (the walk stops within
-        it, but its last steps move the robot on by 1 to 4 cm): the kick's Lean makes up
-        for a ball up to 3 cm ahead of the spot or 1 cm behind it (`long_kick.lean_to_spot`),
-        not for more (configs/kick.yaml)."""
+        it, but its last steps move the robot on by 1 to 4 cm). Within the tolerance the
+        kick's Lean shifts the hips toward the ball along the foot, by up to 3 cm forward and
+        1 cm back (`long_kick.lean_to_spot`): a ball 1 to 2 cm behind the spot is kicked
+        with part of its offset left (configs/kick.yaml)."""
         tolerance = long.spot_tolerance_m
         if (tolerance is None or not self._long_walked or self._kick_foot is None
                 or len(self.walks) >= self.reposition.attempts):

@@ -947,6 +947,8 @@ def test_a_far_kick_leans_toward_a_ball_off_its_spot_within_its_limits(spec, bod
     assert lean_for(0.2, far) == pytest.approx(limits.ahead_max_m)
     assert lean_for(-0.2, far) == pytest.approx(-limits.behind_max_m)
     assert lean_for(0.02, long.beyond_m) == 0.0 and lean_for(0.02, None) == 0.0
+    kick.direction_robot = math.radians(long.within_deg + 5.0)  # a far kick to a side
+    assert lean_for(0.02, far) == 0.0
 
 
 def test_the_plan_balances_its_checked_postures_on_the_com_target_given(lean, spec, body,

@@ -330,3 +330,34 @@ def test_a_far_kick_to_a_side_is_walked_to_with_the_foot_it_goes_outward_for(spe
     assert walk.foot == "right"
     decision, planned = decided(for_foot(long.ball_spot, "left"), side)
     assert planned is None and decision._kick_foot == "left"
+    # the left foot's spot beyond the walk's reach: the right foot's, kicked inward
+    far_right = at_right_spot + [0.0, -(spec.reposition.max_walk_m - 0.05)]
+    _, (walk, _) = decided(far_right, side)
+    assert walk.foot == "right"
+    with pytest.raises(ValueError, match="inward_within_deg"):
+        long.model_validate({**long.model_dump(), "inward_within_deg": long.within_deg + 1.0})
+
+
+def test_a_refused_outward_far_kick_walks_again_with_its_foot(spec):
+    """A far kick refused after its walk, its foot kicking outward, walks again to the
+    direction's spot for that foot (the spec's min_inward_deg would leave it none)."""
+    from types import SimpleNamespace
+
+    from agent.kick_decision import KickOnce
+    from behaviors.kick.reposition import Reposition, for_foot
+
+    long = spec.reposition.long_kick
+    side = 0.5 * (long.inward_within_deg + long.within_deg)
+    spot = for_foot(long.ball_spot, "left")
+    decision = KickOnce(side, long.beyond_m + 0.5, "auto", 0.4, 0.02, reposition=spec.reposition)
+    decision.walks = [Reposition("left", spot, np.zeros(3))]
+    decision._kick_foot, decision._state, decision._long_walked = "left", "kick", True
+    requests = []
+    kick = SimpleNamespace(done=lambda: True, log=SimpleNamespace(refused="out of reach"))
+    behaviors = SimpleNamespace(current_name="kick", current=kick,
+                                request=lambda name, **kw: requests.append((name, kw)))
+    world = SimpleNamespace(time_s=5.0, ball=SimpleNamespace(
+        known=True, speed=0.0, position=np.array([spot[0] + 0.06, spot[1], 0.042])))
+    decision._after_kick(world, behaviors)
+    assert not decision.finished and len(decision.walks) == 2
+    assert decision.walks[-1].foot == "left" and requests[-1][0] == "walk_to_pose"

@@ -159,10 +159,14 @@ class OmniKick(Behavior):
         toward a ball found ahead of or behind its spot (`reposition.long_kick.lean_to_spot`),
         along the support sole's x axis: its swung sole was optimised with the ball at the
         spot, and 1 cm ahead of it, its leg stretched nearer the knee's and ankle's limits,
-        it went 2.5 m instead of 2.9 (configs/kick.yaml). Zero for other kicks."""
+        it went 2.77 and 2.59 m instead of 2.9 (configs/kick.yaml). Zero for other kicks:
+        nearer ones, and far kicks more than `long_kick.within_deg` to a side (their sole
+        swings less or not at all, and the direction's ball spot was found at the CoM
+        target without the shift)."""
         long = self.spec.reposition.long_kick
         if (long is None or long.lean_to_spot is None or self.distance_m is None
-                or self.distance_m <= long.beyond_m):
+                or self.distance_m <= long.beyond_m
+                or abs(math.degrees(self.direction_robot)) > long.within_deg):
             return np.zeros(2)
         spot = long_kick_spot(self.spec.reposition, math.degrees(self.direction_robot),
                               other(self.support))
