@@ -308,8 +308,8 @@ reposition:
     # phase slowed for the joints' speed limits), and its walks stopped within 1 cm of it,
     # walking again when the last steps had carried the robot on (by 1 to 4 cm). With the
     # lean a walk within 2 cm serves: `bench pass --kickers omni --seed K`, K = 0, 1, 2: 19,
-    # 19, 20 of 21 passes, 7.3 to 7.8 s to the kick, against 18, 19, 19 and 8.4 to 9.1 s
-    # with 1 cm (tree ad6c268). Only for kicks asked beyond spot_tolerance_beyond_m; nearer
+    # 19, 20 of 21 passes, 7.3 to 7.8 s to the kick (tree 745000a; 20, 19, 20 on 25611ed),
+    # against 18, 19, 19 and 8.4 to 9.1 s with 1 cm (tree ad6c268). Only for kicks asked beyond spot_tolerance_beyond_m; nearer
     # far kicks walk once, with the reposition walk's tolerance.
     spot_tolerance_m: 0.02
     spot_tolerance_beyond_m: 2.4
@@ -320,7 +320,8 @@ reposition:
     # 2.77, 2.59 / 2.86, 2.78; 0.17 2.34, 2.29 / 2.95, 2.95; 0.18 1.90, 1.93 / 2.95, 2.92. With
     # the ball at 0.13 and the CoM 2 cm back the raise would touch the ball (refused): 1 cm.
     lean_to_spot: {ahead_max_m: 0.03, behind_max_m: 0.01}
-    # Kicked toward its support foot the far kick loses distance fast, away from it slowly
+    # Kicked toward its support foot the far kick loses distance fast, away from it slower up
+    # to about 10 deg
     # (one kick each from the spot, `kick --ball 0.15,-0.05 --distance 2.9 --foot right
     # --no-walk --direction D`, seed 0; inward positive): -15: 2.09 m (seed 1: 1.77), -9:
     # 2.91 (2.73), -5: 3.00, +2.5: 2.81, +5: 2.64, +9: 2.24; at -20 no path. Within within_deg
