@@ -113,7 +113,9 @@ approach:
   # (tree ce35d76): default match 0-0 with 6 of 7 passes, `bench match` 4 - 6, `bench pass`
   # 18 of 21; every kind, carries too (an earlier form of the far kick's end pose, not run
   # since): `bench match` 2 - 2, the drill 20 of 21, the default match 2-0 with 2 of 2 passes.
-  # Goals are few in these samples.
+  # Goals are few in these samples. With the far kick's lean and outward foot (tree 25611ed,
+  # configs/kick.yaml long_kick; another install, which plays other games): `bench pass` 20,
+  # 19, 20 of 21 on seeds 0 to 2, `bench match` 3 - 2, the default match 1-2 with 2 of 3.
   aim:
     enabled: true
     within_m: 1.0
