@@ -9,7 +9,7 @@ import numpy as np
 
 from behaviors.ball_approach import pose_from_waypoint, robot_in_kick_frame
 from behaviors.base import BehaviorManager
-from behaviors.kick.reposition import (Reposition, for_foot, long_kick_foot, long_kick_spot,
+from behaviors.kick.reposition import (Reposition, long_kick_foot, long_kick_spot,
                                        plan_reposition)
 from behaviors.walk.footsteps import wrap_angle
 from configs.keyframe_schema import SteadySpec
@@ -243,7 +243,7 @@ class KickOnce(KickDecision):
         if (tolerance is None or not self._long_walked or self._kick_foot is None
                 or len(self.walks) >= self.reposition.attempts):
             return None
-        spot = for_foot(long.ball_spot, self._kick_foot)
+        spot = long_kick_spot(self.reposition, self._direction_now(), self._kick_foot)
         offset = np.asarray(world.ball.position[:2], float) - spot
         if not tolerance < float(np.hypot(*offset)) <= self.reposition.max_walk_m:
             return None

@@ -249,17 +249,14 @@ class LongKickSpec(Strict):
         "ball_spot, so that the leg meets it as at the spot (None: no shift)"))
 
     @model_validator(mode="after")
-    def _outward_choice_within_the_straight_range(self) -> "LongKickSpec":
-        if self.inward_within_deg is not None and self.inward_within_deg > self.within_deg:
-            raise ValueError(f"inward_within_deg ({self.inward_within_deg}) must be at most "
-                             f"within_deg ({self.within_deg})")
-        return self
-
-    @model_validator(mode="after")
-    def _turn_within_the_straight_range(self) -> "LongKickSpec":
-        if self.turn_to_deg is not None and self.turn_to_deg > self.within_deg:
-            raise ValueError(f"turn_to_deg ({self.turn_to_deg}) must be at most within_deg "
-                             f"({self.within_deg}): the turn must end where no turn is needed")
+    def _angles_within_the_straight_range(self) -> "LongKickSpec":
+        why = {"turn_to_deg": "the turn must end where no turn is needed",
+               "inward_within_deg": "either foot may kick only where no turn is needed"}
+        for name, reason in why.items():
+            value = getattr(self, name)
+            if value is not None and value > self.within_deg:
+                raise ValueError(f"{name} ({value}) must be at most within_deg "
+                                 f"({self.within_deg}): {reason}")
         return self
 
 

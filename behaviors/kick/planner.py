@@ -267,7 +267,6 @@ class KickPlanner:
         """Plan a kick of the ball at `ball` (S, m) toward `direction` (rad, S) with the foot
         that is not `support`, from the pelvis and kicking sole poses given (S), the CoM kept
         at `com_target` (S, m; default :meth:`com_target`)."""
-        com = self.com_target(support) if com_target is None else np.asarray(com_target, float)
         refusal = self._refuse_early(support, ball)
         if refusal is not None:
             return refusal
@@ -296,7 +295,7 @@ class KickPlanner:
                 for shift in shifts:
                     shifted = scaled.model_copy(update={"strike_shift_m": shift})
                     plan = self._plan_with(support, kick_sole, ball, direction, shifted, fo,
-                                           start_yaw, com)
+                                           start_yaw, com_target)
                     if (fo, shift) not in contact_problems:
                         contact_problems[fo, shift] = self._check_contact(plan, pelvis, joints)
                     problem = contact_problems[fo, shift] or self._check_and_route(plan, pelvis, joints)
