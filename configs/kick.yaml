@@ -12,11 +12,12 @@ table1:
   hP1: 0.04
   hP2: 0.04
   hP3: 0.05
-  # 1.2 m forward (the power table below). Faster, the joints' speed limits bind around
-  # contact and the distance depends on where the ball lies: 0.25 s went 1.37 m on average with
-  # cell spreads (std) up to 220 mm (bench kick, seeds 0 to 3, before the motors' targets were
-  # interpolated over the cycle, configs/sim.yaml).
-  duration_s: 0.32
+  # About 1.13 m forward with the cruise time law (below; the power table: 1.19 m at 0.32 s).
+  # Faster, the joints' speed limits bind around contact and the distance depends on where the
+  # ball lies: 0.25 s went 1.37 m on average with cell spreads (std) up to 220 mm (bench kick,
+  # seeds 0 to 3, smoothstep, before the motors' targets were interpolated over the cycle,
+  # configs/sim.yaml).
+  duration_s: 0.34
   foot_orientation_deg: auto
   strike_shift_m: 0.0   # ours: where on its face the foot strikes (see planning.other_strike_shifts_m)
   # Ours: the sole turns by this much over the kick curve, flat at contact (kick_schema.Table1).
@@ -35,7 +36,9 @@ table1:
   # (configs/sim.yaml): the foot's speed no longer saws within each cycle, and most of the
   # offsets went (with the offsets before, 1.1 / 1.9 / -0.2 deg at 0 / 45 / 90 deg, the
   # kicks went 0.74 and 2.02 deg less and 0.21 deg more toward the support foot than asked).
-  aim_offset_deg: 0.35
+  # Refitted (seed 1) for the cruise time law: with the offsets before (0.35 / -0.1 / 0.0)
+  # the kicks went 0.47 deg less, 0.08 more and 0.33 less toward the support foot.
+  aim_offset_deg: -0.12
 
 # Table 1 for other directions (the paper tuned its parameters by hand for each test). The
 # direction is measured from the kicking foot's forward axis toward the support foot (+90: the
@@ -47,13 +50,22 @@ table1:
 table1_by_direction:
   # outward kicks (the outer side, or the front turned outward) are not calibrated: aim_offset 0
   - {inward_deg: -45, aim_offset_deg: 0.0}
-  - {inward_deg: 45, strike_shift_m: 0.0, sole_swing_deg: 0.0, aim_offset_deg: -0.1}
+  - {inward_deg: 45, strike_shift_m: 0.0, sole_swing_deg: 0.0, aim_offset_deg: -0.02}
   # (duration: 0.14 s scaled with the forward kick's 0.25 -> 0.32 s; 0.14 and 0.22 s were no
   # steadier: bench kick seed 0, #1 and #2 toward +-90, 10 kicks each, 0.8 to 1.5 m)
-  - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.18, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: 0.0}
+  - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.18, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: -0.33}
 
 curve: cubic            # linear | quadratic | cubic (quadratic uses hP0, hP1 and hP3)
-time_law: smoothstep    # how the curve parameter runs in time during the Kick phase
+# How the curve parameter runs in time during the Kick phase: linear | smoothstep |
+# minimum_jerk | cruise (ours: the speed rises over the first cruise_ramp of the phase, holds,
+# and falls over the last). With smoothstep the foot met the ball where its speed was still
+# changing (contact at 58% of the phase, 1.5 times the mean speed at the middle), and the
+# servos' lag and the perceived ball's millimetres moved that speed: forward kicks from
+# #1 / #2 / #3 (bench kick, 20 trials each, seeds 0 and 1, 0.32 s) went 1.31 / 1.21 / 1.10 m
+# with rest-point spreads (std) of 85 / 74 / 63 mm; with cruise (ramp 0.15, 0.34 s) 1.12 /
+# 1.15 / 1.13 m, 59 / 32 / 31 mm (ramp 0.25: 68 / 44 / 40; linear, 0.30 s: 64 / 38 / 39).
+time_law: cruise
+cruise_ramp: 0.15
 
 phases:
   lean_s: 0.7           # shift the CoM over the support foot
@@ -198,19 +210,22 @@ planning:
   give_up_miss_m: 0.03
 
 # Kick power: a requested distance picks the Kick phase's duration and the curve lengths by
-# linear interpolation in this table (fitted by `run_agent.py bench kick-power --calibrate`,
-# seed 0, 5 kicks per duration, from position #2 toward 0 deg; refitted when the motors'
-# targets came to be interpolated over the cycle (configs/sim.yaml): the sweep went
-# 1.48/1.49/1.43/1.40/1.20/0.87/0.72/0.35 m at 0.14/0.18/0.22/0.26/0.32/0.40/0.50/0.65 s).
-# Below about 0.26 s the distance no longer grows with a flat sole (the joints' speed limits
-# bind along most of the curve): 1.49 m at most; farther kicks swing the sole (last entry),
+# linear interpolation in this table (the points of `run_agent.py bench kick-power
+# --calibrate`, seed 0, 5 kicks per duration, from position #2 toward 0 deg; refitted for the
+# cruise time law: 1.49/1.53/1.44/1.26/1.19/0.98/0.58/0.30 m at
+# 0.14/0.18/0.22/0.26/0.32/0.40/0.50/0.65 s; its fit put 0.5 m at 0.541 s, which went 0.42 m
+# (`bench kick-power`), and 1.0 m at 0.394 s. With smoothstep, the sweep before:
+# 1.48/1.49/1.43/1.40/1.20/0.87/0.72/0.35 m).
+# Below about 0.2 s the distance no longer grows with a flat sole (the joints' speed limits
+# bind along most of the curve): 1.53 m at most; farther kicks swing the sole (last entry),
 # up to 45 deg from straight ahead.
 power:
-  - {distance_m: 0.5, duration_s: 0.589, a: 0.08, b: 0.05}
-  - {distance_m: 1.0, duration_s: 0.369, a: 0.08, b: 0.05}
-  - {distance_m: 1.2, duration_s: 0.32, a: 0.08, b: 0.05}
-  - {distance_m: 1.4, duration_s: 0.26, a: 0.08, b: 0.05}
-  - {distance_m: 1.49, duration_s: 0.18, a: 0.08, b: 0.05}   # the sweep's farthest point
+  - {distance_m: 0.5, duration_s: 0.52, a: 0.08, b: 0.05}
+  - {distance_m: 1.0, duration_s: 0.394, a: 0.08, b: 0.05}
+  - {distance_m: 1.19, duration_s: 0.32, a: 0.08, b: 0.05}
+  - {distance_m: 1.26, duration_s: 0.26, a: 0.08, b: 0.05}
+  - {distance_m: 1.44, duration_s: 0.22, a: 0.08, b: 0.05}
+  - {distance_m: 1.53, duration_s: 0.18, a: 0.08, b: 0.05}   # the sweep's farthest point
   # Farther: the forward kick optimised for distance (`optimize kick --objective distance
   # --budget 384 --seed 0`; `bench kick` #2 forward, 10 trials: 2.84 m, mean rest point
   # -0.5 deg off, no fall; with the Kick phase slowed only where a limit binds, one kick
@@ -222,7 +237,10 @@ power:
   # distance --budget 192 --seed 0`, started from it (a copy of this file with it, at 0.125 s,
   # as table1) with configs/optimize.yaml's sigma0 at 0.1, 240 rollouts; on the 8 common
   # rollouts of its selection 2.93 m against 2.74 m, errors within 1.2 deg.
-  - {distance_m: 2.9, duration_s: 0.117, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
+  # With the cruise time law its 0.117 s went 2.85 / 2.62 m (`kick --ball 0.15,-0.05
+  # --direction 0 --distance 2.9 --no-walk --seed K`, K = 0, 1); 0.09 s: 3.01 / 3.04 m (0.08:
+  # 3.02 / 2.88).
+  - {distance_m: 2.9, duration_s: 0.09, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
 
 # Not in the paper: a kick refused from here for where the ball lies (outside the single-support
 # workspace for the direction asked: `behaviors/kick/reposition.py`) is done after a short walk
@@ -299,7 +317,7 @@ reposition:
   # kick each, from (0.15, -0.05) 2.94 m, (0.145, -0.045) 2.92, (0.15, -0.06) 2.96, (0.14,
   # -0.05) 2.70, but from the flat kick's spot (0.16, -0.06) 2.30 and (0.175, -0.06) 1.90 m.
   long_kick:
-    beyond_m: 1.49              # the flat-sole kick's farthest (power; checked on loading)
+    beyond_m: 1.53              # the flat-sole kick's farthest (power; checked on loading)
     within_deg: 10.0
     turn_to_deg: 0.0
     ball_spot: [0.15, -0.05]

@@ -321,12 +321,21 @@ class KickSpec(Strict):
     table1_by_direction: list[Table1Override] = Field(
         default_factory=list, description="Table 1 for other directions, interpolated between")
     curve: Literal["linear", "quadratic", "cubic"]
-    time_law: Literal["linear", "smoothstep", "minimum_jerk"]
+    time_law: Literal["linear", "smoothstep", "minimum_jerk", "cruise"]
+    cruise_ramp: float | None = Field(None, gt=0.0, le=0.5, description=(
+        "the cruise time law's rise and fall, each a share of the Kick phase; only with it"))
     phases: Phases
     stability: StabilitySpec
     planning: PlanningSpec
     power: list[PowerPoint] = Field(min_length=2, description="requested distance -> parameters")
     reposition: RepositionSpec
+
+    @model_validator(mode="after")
+    def _ramp_with_the_cruise_law(self) -> "KickSpec":
+        if (self.time_law == "cruise") != (self.cruise_ramp is not None):
+            raise ValueError("cruise_ramp: give it with time_law cruise, and only then "
+                             f"(time_law is {self.time_law!r})")
+        return self
 
     @model_validator(mode="after")
     def _power_sorted(self) -> "KickSpec":

@@ -108,13 +108,34 @@ def test_kick_curve_runs_from_a_behind_the_ball_to_b_past_it(spec):
 
 
 def test_time_laws_and_phase_order():
-    for law in ("linear", "smoothstep", "minimum_jerk"):
-        assert time_law(law, 0.0) == 0.0 and time_law(law, 1.0) == pytest.approx(1.0)
-        assert time_law(law, inverse_time_law(law, 0.3)) == pytest.approx(0.3, abs=1e-6)
+    for law, ramp in (("linear", None), ("smoothstep", None), ("minimum_jerk", None),
+                      ("cruise", 0.15), ("cruise", 0.5)):
+        assert time_law(law, 0.0, ramp) == 0.0 and time_law(law, 1.0, ramp) == pytest.approx(1.0)
+        assert time_law(law, inverse_time_law(law, 0.3, ramp=ramp), ramp) == pytest.approx(0.3, abs=1e-6)
     assert [p.value for p in ORDER] == ["Lean", "Raise", "Kick", "Return", "UnRaise", "Done"]
     assert next_phase(Phase.KICK) == Phase.RETURN and next_phase(Phase.DONE) == Phase.DONE
     with pytest.raises(ValueError):
         time_law("cubic", 0.5)
+    with pytest.raises(ValueError):
+        time_law("cruise", 0.5)  # without its ramp
+
+
+def test_the_cruise_law_holds_its_speed_between_its_ramps():
+    """Ramp 0.2: the speed (d parameter / d fraction) climbs from 0 to 1 / 0.8 = 1.25 over the
+    first fifth, holds exactly there (the contact falls in this stretch), and mirrors the rise
+    at the end; position and speed are continuous where the ramps meet the cruise."""
+    ramp, h = 0.2, 1e-6
+
+    def speed(s):
+        return (time_law("cruise", s + h, ramp) - time_law("cruise", s - h, ramp)) / (2 * h)
+
+    assert speed(h) == pytest.approx(0.0, abs=1e-3) and speed(1 - h) == pytest.approx(0.0, abs=1e-3)
+    for s in (0.2 + 1e-4, 0.3, 0.5, 0.7, 0.8 - 1e-4):
+        assert speed(s) == pytest.approx(1.25, rel=1e-3)
+    assert speed(0.1) == pytest.approx(0.625, rel=1e-3)  # half way up its smoothstep
+    assert time_law("cruise", 0.2, ramp) == pytest.approx(1.25 * 0.1)  # the rise covers half
+    assert time_law("cruise", 0.5, ramp) == pytest.approx(0.5)
+    assert all(np.diff([time_law("cruise", s, ramp) for s in np.linspace(0, 1, 101)]) > 0)
 
 
 def test_kick_power_interpolates_the_calibration(spec):
@@ -456,7 +477,7 @@ def test_the_kick_phase_is_slowed_to_the_joints_speed_limits(lean, spec):
     assert plan.table1.duration_s > 1.2 * asked and any("slowed" in n for n in plan.notes)
     fitted = plan.table1, plan.kick_timing
     plan.table1 = plan.table1.model_copy(update={"duration_s": asked})
-    plan.kick_timing = KickTiming.of_time_law(spec.time_law)
+    plan.kick_timing = KickTiming.of_time_law(spec.time_law, ramp=spec.cruise_ramp)
     try:
         rushed = planner.kick_joint_speeds(plan, posture.joints)
         assert np.any(rushed > limits)
@@ -465,7 +486,7 @@ def test_the_kick_phase_is_slowed_to_the_joints_speed_limits(lean, spec):
     # Only where a joint needs it: the phase is shorter than the time law stretched evenly
     # until its fastest joint keeps to its limit, and part of the curve runs as asked.
     assert plan.table1.duration_s < 0.95 * asked * float(np.max(rushed / limits))
-    law = KickTiming.of_time_law(spec.time_law)
+    law = KickTiming.of_time_law(spec.time_law, ramp=spec.cruise_ramp)
     u = plan.kick_timing.parameters
     ratios = (np.diff(plan.kick_timing.fractions) * plan.table1.duration_s
               / np.diff([law.fraction_at(float(x)) * asked for x in u]))
@@ -491,9 +512,10 @@ def test_the_kick_keeps_its_time_law_where_no_joint_limit_binds(lean, spec):
     assert not isinstance(plan, Refusal), plan
     assert plan.table1.duration_s == pytest.approx(1.0)
     for s in (0.1, 0.3, 0.5, 0.7, 0.9):
-        assert plan.kick_parameter(s) == pytest.approx(time_law(spec.time_law, s), abs=1e-4)
+        assert plan.kick_parameter(s) == pytest.approx(
+            time_law(spec.time_law, s, spec.cruise_ramp), abs=1e-4)
     assert plan.contact_time_s() == pytest.approx(
-        inverse_time_law(spec.time_law, plan.contact_fraction), abs=1e-3)
+        inverse_time_law(spec.time_law, plan.contact_fraction, ramp=spec.cruise_ramp), abs=1e-3)
 
 
 def test_kick_timing_maps_fractions_to_curve_parameters_and_back():
@@ -967,3 +989,20 @@ def test_the_plan_balances_its_checked_postures_on_the_com_target_given(lean, sp
     assert np.allclose(plans[1].com_target, shifted_target)
     forward = [b[0, 3] - a[0, 3] for a, b in zip(plans[0].kick_pelvises, plans[1].kick_pelvises)]
     assert 0.015 < min(forward) and max(forward) < 0.04, np.round(forward, 4)
+
+
+def test_the_cruise_ramp_comes_with_the_cruise_law_and_only_with_it(tmp_path):
+    """A cruise law without its ramp, or a ramp given to another law, is refused on loading,
+    naming the key."""
+    import yaml
+
+    for law, ramp in (("cruise", None), ("smoothstep", 0.2)):
+        data = yaml.safe_load((CONFIG_DIR / "kick.yaml").read_text())
+        data["time_law"] = law
+        data.pop("cruise_ramp", None)
+        if ramp is not None:
+            data["cruise_ramp"] = ramp
+        path = tmp_path / "kick.yaml"
+        path.write_text(yaml.safe_dump(data))
+        with pytest.raises(ConfigError, match="cruise_ramp"):
+            load(KickSpec, path)

@@ -117,8 +117,8 @@ def test_a_swinging_power_entry_below_a_flat_one_is_refused(tmp_path):
     """An entry that sets Table 1 values (here the sole swing) nearer than a flat-sole entry
     would put a swinging kick inside the flat kick's range, below the far kick's walk."""
     text = (CONFIG_DIR / "kick.yaml").read_text()
-    entry = "  - {distance_m: 1.0, duration_s: 0.369, a: 0.08, b: 0.05}"
-    assert entry in text
+    entry = next(l for l in text.splitlines() if l.startswith("  - {distance_m: 1.0, "))
+    assert entry.endswith("}") and "sole_swing_deg" not in entry
     path = tmp_path / "kick.yaml"
     path.write_text(text.replace(entry, entry[:-1] + ", sole_swing_deg: 10.0}"))
     with pytest.raises(ConfigError, match=r"kick.yaml: power\[1\]: the entry at 1 m sets sole_swing_deg \("):

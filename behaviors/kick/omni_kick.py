@@ -209,7 +209,8 @@ class OmniKick(Behavior):
             kick = self.plan.contact_time_s()
         else:  # before the first plan: Table 1's timing
             t1 = self.table1
-            kick = t1.duration_s * inverse_time_law(self.spec.time_law, t1.a / (t1.a + t1.b))
+            kick = t1.duration_s * inverse_time_law(self.spec.time_law, t1.a / (t1.a + t1.b),
+                                                    ramp=self.spec.cruise_ramp)
         raise_s = ph.raise_s + ph.raise_hold_s
         remaining = {Phase.LEAN: ph.lean_s + raise_s, Phase.RAISE: raise_s}
         elapsed = self._time_s - self._phase_start

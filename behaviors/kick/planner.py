@@ -44,9 +44,9 @@ class KickTiming:
     parameters: np.ndarray
 
     @classmethod
-    def of_time_law(cls, name: str, samples: int = 200) -> "KickTiming":
+    def of_time_law(cls, name: str, samples: int = 200, ramp: float | None = None) -> "KickTiming":
         s = np.linspace(0.0, 1.0, samples + 1)
-        return cls(s, np.array([time_law(name, float(x)) for x in s]))
+        return cls(s, np.array([time_law(name, float(x), ramp) for x in s]))
 
     def parameter_at(self, fraction: float) -> float:
         """The curve parameter reached at `fraction` of the Kick phase."""
@@ -374,7 +374,8 @@ class KickPlanner:
         ph = self.spec.phases
         return KickPlan(support, fo, foot_yaw, start_yaw, strike, curve, raise_curve,
                         return_curve, contact, np.asarray(ball, float), direction, table1,
-                        kick_timing=KickTiming.of_time_law(self.spec.time_law),
+                        kick_timing=KickTiming.of_time_law(self.spec.time_law,
+                                                          ramp=self.spec.cruise_ramp),
                         raise_turn=tuple(ph.raise_turn), return_turn=tuple(ph.return_turn),
                         com_target=np.asarray(com_target, float))
 
@@ -466,8 +467,8 @@ class KickPlanner:
         `joint_speed_fraction` of its speed limit, and only there: a servo that cannot keep up
         leaves the foot behind and below its path. Where no joint limits it the foot keeps
         Table 1's timing, and so it does at contact unless a joint limits it there too (at
-        0.25 s the ankle does, a little: the forward kick's phase goes to about 0.29 s, the
-        contact speed then set by the ankle's limit; the default 0.32 s is hardly slowed).
+        0.25 s the ankle does, a little: the smoothstep forward kick's phase went to about
+        0.29 s, the contact speed then set by the ankle's limit; 0.32 s was hardly slowed).
         Stretching the whole phase instead made the contact speed hang on the one joint's peak
         anywhere on the curve: the forward kicks from #1 went 0.94 to 1.70 m. Each step of the
         phase is lengthened to what its fastest joint needs, taken as the median over
