@@ -52,7 +52,12 @@ table1_by_direction:
   - {inward_deg: -45, aim_offset_deg: 0.0}
   - {inward_deg: 45, strike_shift_m: 0.0, sole_swing_deg: 0.0, aim_offset_deg: -0.02}
   # (duration: 0.14 s scaled with the forward kick's 0.25 -> 0.32 s; 0.14 and 0.22 s were no
-  # steadier: bench kick seed 0, #1 and #2 toward +-90, 10 kicks each, 0.8 to 1.5 m)
+  # steadier: bench kick seed 0, #1 and #2 toward +-90, 10 kicks each, 0.8 to 1.5 m; with the
+  # cruise time law, seed 0, #1 toward +90 and -90 and #2 toward -90: 0.22 s spread 189 / 99
+  # / 46 mm against 275 / 158 / 58 at 0.18 s, but went 0.78 / 0.86 / 0.87 m against 1.00 /
+  # 1.06 / 1.02, which would take the mean distance of bench kick below 1.0 m). Asked a distance, it is scaled by the power
+  # table's duration over table1's 0.34 s (0.32 s until the cruise law): 0.165 s for 1.2 m,
+  # 0.095 s beyond 1.53 m.
   - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.18, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: -0.33}
 
 curve: cubic            # linear | quadratic | cubic (quadratic uses hP0, hP1 and hP3)
@@ -214,7 +219,8 @@ planning:
 # --calibrate`, seed 0, 5 kicks per duration, from position #2 toward 0 deg; refitted for the
 # cruise time law: 1.49/1.53/1.44/1.26/1.19/0.98/0.58/0.30 m at
 # 0.14/0.18/0.22/0.26/0.32/0.40/0.50/0.65 s; its fit put 0.5 m at 0.541 s, which went 0.42 m
-# (`bench kick-power`), and 1.0 m at 0.394 s. With smoothstep, the sweep before:
+# (`bench kick-power`; 0.52 s, set by hand between the sweep's points: 0.49 m), and 1.0 m at
+# 0.394 s. With smoothstep, the sweep before:
 # 1.48/1.49/1.43/1.40/1.20/0.87/0.72/0.35 m).
 # Below about 0.2 s the distance no longer grows with a flat sole (the joints' speed limits
 # bind along most of the curve): 1.53 m at most; farther kicks swing the sole (last entry),

@@ -13,7 +13,7 @@ parameters:
   hP1: [0.02, 0.08]
   hP2: [0.02, 0.08]
   hP3: [0.02, 0.08]
-  duration_s: [0.10, 0.50]
+  duration_s: [0.06, 0.50]     # the far kick's is 0.09 s (configs/kick.yaml power)
   strike_shift_m: [-0.04, 0.04]
   sole_swing_deg: [0.0, 45.0]   # ours: the sole turns over the kick curve, flat at contact
 

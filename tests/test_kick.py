@@ -116,8 +116,9 @@ def test_time_laws_and_phase_order():
     assert next_phase(Phase.KICK) == Phase.RETURN and next_phase(Phase.DONE) == Phase.DONE
     with pytest.raises(ValueError):
         time_law("cubic", 0.5)
-    with pytest.raises(ValueError):
-        time_law("cruise", 0.5)  # without its ramp
+    for law, ramp in (("cruise", None), ("smoothstep", 0.2), ("cruise", 0.0), ("cruise", 0.6)):
+        with pytest.raises(ValueError):
+            time_law(law, 0.5, ramp)  # a cruise without its ramp, a ramp without the cruise
 
 
 def test_the_cruise_law_holds_its_speed_between_its_ramps():
@@ -134,6 +135,7 @@ def test_the_cruise_law_holds_its_speed_between_its_ramps():
         assert speed(s) == pytest.approx(1.25, rel=1e-3)
     assert speed(0.1) == pytest.approx(0.625, rel=1e-3)  # half way up its smoothstep
     assert time_law("cruise", 0.2, ramp) == pytest.approx(1.25 * 0.1)  # the rise covers half
+    assert time_law("cruise", 0.2 - 1e-9, ramp) == pytest.approx(1.25 * 0.1)  # ... from below
     assert time_law("cruise", 0.5, ramp) == pytest.approx(0.5)
     assert all(np.diff([time_law("cruise", s, ramp) for s in np.linspace(0, 1, 101)]) > 0)
 
@@ -516,6 +518,22 @@ def test_the_kick_keeps_its_time_law_where_no_joint_limit_binds(lean, spec):
             time_law(spec.time_law, s, spec.cruise_ramp), abs=1e-4)
     assert plan.contact_time_s() == pytest.approx(
         inverse_time_law(spec.time_law, plan.contact_fraction, ramp=spec.cruise_ramp), abs=1e-3)
+
+
+@pytest.mark.parametrize("ball_s, direction_deg, distance_m", [
+    ((0.15, -0.10), 0.0, None),   # the default forward kick from #2
+    ((0.15, -0.02), 90.0, None),  # the side kick from its ball spot
+    ((0.15, -0.10), 0.0, 2.9),    # the far kick
+])
+def test_the_configured_kicks_meet_the_ball_while_the_foot_cruises(lean, spec, ball_s,
+                                                                   direction_deg, distance_m):
+    """The cruise law holds the foot's speed only between its ramps: the planned contact
+    (with the Kick phase as fitted to the joints' speed limits) falls there, a tenth of the
+    phase in from either ramp (a ball 1 cm nearer or farther moves it by 0.06 to 0.12)."""
+    _, _, plan = _plan_at(lean, spec, ball_s, direction_deg, distance_m)
+    ramp = spec.cruise_ramp
+    contact = plan.kick_timing.fraction_at(plan.contact_fraction)
+    assert ramp + 0.1 < contact < 1.0 - ramp - 0.1
 
 
 def test_kick_timing_maps_fractions_to_curve_parameters_and_back():

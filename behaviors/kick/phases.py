@@ -64,7 +64,7 @@ def _cruise(s: float, ramp: float) -> float:
     return speed * (ramp / 2.0 + s - ramp)
 
 
-def inverse_time_law(name: str, u: float, tolerance: float = 1e-9,
+def inverse_time_law(name: str, u: float, *, tolerance: float = 1e-9,
                      ramp: float | None = None) -> float:
     """The phase fraction s at which the time law reaches the curve parameter u (bisection)."""
     lo, hi = 0.0, 1.0
