@@ -37,7 +37,10 @@ table1:
   # offsets went (with the offsets before, 1.1 / 1.9 / -0.2 deg at 0 / 45 / 90 deg, the
   # kicks went 0.74 and 2.02 deg less and 0.21 deg more toward the support foot than asked).
   # Refitted (seed 1) for the cruise time law: with the offsets before (0.35 / -0.1 / 0.0)
-  # the kicks went 0.47 deg less, 0.08 more and 0.33 less toward the support foot.
+  # the kicks went 0.47 deg less, 0.08 more and 0.33 less toward the support foot. On seed 0
+  # with -0.12 / -0.02 / -0.33: +0.02, -0.10 and +0.57 (median +0.23; the side kicks' single
+  # errors spread by 1.6 to 1.9 deg, so 60 kicks fix their mean to about 0.2): the 90 deg
+  # offset is the mean of the two seeds' fits (-0.33 and +0.24), seed 2 held out.
   aim_offset_deg: -0.12
 
 # Table 1 for other directions (the paper tuned its parameters by hand for each test). The
@@ -58,7 +61,7 @@ table1_by_direction:
   # 1.06 / 1.02, which would take the mean distance of bench kick below 1.0 m). Asked a distance, it is scaled by the power
   # table's duration over table1's 0.34 s (0.32 s until the cruise law): 0.165 s for 1.2 m,
   # 0.095 s beyond 1.53 m.
-  - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.18, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: -0.33}
+  - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.18, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: -0.05}
 
 curve: cubic            # linear | quadratic | cubic (quadratic uses hP0, hP1 and hP3)
 # How the curve parameter runs in time during the Kick phase: linear | smoothstep |
