@@ -213,6 +213,27 @@ def test_anchor_keeps_the_striking_point_on_its_path_when_the_sole_tilts(lean, b
     assert (reached @ np.append(offset, 1))[:3] == pytest.approx((far_out @ np.append(offset, 1))[:3], abs=1e-3)
 
 
+def test_a_solve_started_from_a_settled_pelvis_still_holds_the_anchor(lean, spec):
+    """Started from a pelvis whose yaw and CoM were already right (the warm start at one of the
+    planner's check points, or the executed kick's last cycle), the solve used to stop before
+    moving the ankle for the anchor: the striking point then missed its path by up to 6 mm
+    (side kick from #1, the sole tilted 8 deg), the joint path jumped there and back (4.5 deg
+    of knee), and the planner took the jump for a joint outrunning its speed limit and slowed
+    the Kick phase just after contact."""
+    planner, posture, plan = _plan_at(lean, spec, (0.147, -0.052), 90.0)
+    p = spec.planning
+    tilts = []
+    for t in plan.kick_check_ts:
+        q = planner.body.solve("left", plan.kick_warm_start(t), plan.sole_on_kick_curve(t),
+                               posture.joints, plan.com_target, p.com_iterations,
+                               p.yaw_iterations, anchor=plan.strike_offset)
+        reached = planner.body.reached_sole(q.legs.right, q.pelvis)
+        strike = (reached @ np.append(plan.strike_offset, 1.0))[:3]
+        assert np.linalg.norm(strike - plan.kick_curve(t)) < 5e-4, t
+        tilts.append(q.legs.right.tilt_error_rad)
+    assert max(tilts) > math.radians(5)  # the anchor had work to do
+
+
 def test_the_anchor_does_not_add_the_legs_shortfall_to_its_next_target(lean):
     """Out of reach, the ankle target moves only by what the sole's turn asks: it used to move
     by the leg's miss as well, every iteration, and ran away from the workspace (a pose at its
@@ -536,6 +557,25 @@ def test_the_configured_kicks_meet_the_ball_while_the_foot_cruises(lean, spec, b
     assert ramp + 0.1 < contact < 1.0 - ramp - 0.1
 
 
+@pytest.mark.parametrize("ball_s, direction_deg", [
+    ((0.15, -0.10), 0.0),      # forward from #2
+    ((0.147, -0.052), 90.0),   # across the body from #1 (between the feet)
+    ((0.152, -0.052), 90.0),
+    ((0.15, -0.02), 90.0),     # the side kick's ball spot
+])
+def test_the_foot_keeps_its_speed_while_it_pushes_the_ball(lean, spec, ball_s, direction_deg):
+    """The ball stays on the foot for 20 to 40 ms (bench kick's contacts, physics steps of
+    5 ms): the planned striking point must not slow down over that time after contact. The
+    side kick from #1 was slowed there (to 0.22 to 0.35 m/s from 0.46), the ball left the
+    foot early, was struck again as the foot sped up, and went 0.3 to 1.3 m from the same
+    cell; the slowdown was the joint path's jump where a solve had stopped early."""
+    _, _, plan = _plan_at(lean, spec, ball_s, direction_deg)
+    at_contact = _contact_speed(plan)
+    contact_s = plan.kick_timing.fraction_at(plan.contact_fraction) * plan.table1.duration_s
+    for after_s in (0.01, 0.02, 0.03, 0.04):
+        assert _speed_at(plan, contact_s + after_s) > 0.95 * at_contact, after_s
+
+
 def test_kick_timing_maps_fractions_to_curve_parameters_and_back():
     timing = KickTiming(np.array([0.0, 0.5, 1.0]), np.array([0.0, 0.2, 1.0]))
     assert timing.parameter_at(0.25) == pytest.approx(0.1)
@@ -544,18 +584,22 @@ def test_kick_timing_maps_fractions_to_curve_parameters_and_back():
     assert timing.fraction_at(timing.parameter_at(0.3)) == pytest.approx(0.3)
 
 
-def test_kick_postures_do_not_flip_between_neighbouring_curve_points(lean, spec):
+@pytest.mark.parametrize("ball_s, direction_deg", [((0.15, -0.06), 0.0), ((0.147, -0.052), 90.0)])
+def test_kick_postures_do_not_flip_between_neighbouring_curve_points(lean, spec, ball_s,
+                                                                    direction_deg):
     """Where the kicking leg works at a joint limit (the curve's start for a ball between the
     feet), solving each posture from the previous one's pelvis flipped the knee by 16 deg
-    every step; from kick_warm_start the joint path is continuous."""
-    planner, posture, plan = _plan_at(lean, spec, (0.15, -0.06), 0.0)
+    every step; from kick_warm_start the joint path is continuous (and was not at the check
+    points, where the solve stopped before the anchor held: 4.5 deg of knee at the side
+    kick's, see test_a_solve_started_from_its_own_answer_still_holds_the_anchor)."""
+    planner, posture, plan = _plan_at(lean, spec, ball_s, direction_deg)
     p = spec.planning
     path = [planner.body.solve("left", plan.kick_warm_start(t), plan.sole_on_kick_curve(t),
                                posture.joints, planner.com_target("left"), p.com_iterations,
                                p.yaw_iterations, anchor=plan.strike_offset).joints
             for t in np.linspace(0.0, 1.0, 81)]
     steps = np.degrees(np.abs(np.diff(np.array(path), axis=0))).max(axis=1)
-    assert np.count_nonzero(steps > 5.0) <= 2, np.round(steps, 1)
+    assert steps.max() < 2.5 * np.median(steps), np.round(steps, 1)  # no jump
 
 
 @pytest.mark.parametrize("support, sign", [("left", 1.0), ("right", -1.0)])
@@ -644,8 +688,14 @@ def test_the_sole_swing_keeps_the_striking_face_pointing_at_the_target(direction
 
 def _contact_speed(plan):
     """Speed (m/s) of the striking point at contact, through the plan's timing."""
+    return _speed_at(plan, plan.kick_timing.fraction_at(plan.contact_fraction)
+                     * plan.table1.duration_s)
+
+
+def _speed_at(plan, time_s: float) -> float:
+    """Speed (m/s) of the striking point `time_s` into the Kick phase, as the plan times it."""
     h = 1e-3
-    s = plan.kick_timing.fraction_at(plan.contact_fraction)
+    s = time_s / plan.table1.duration_s
     step = np.linalg.norm(plan.kick_curve(plan.kick_parameter(s + h))
                           - plan.kick_curve(plan.kick_parameter(s - h)))
     return step / (2 * h * plan.table1.duration_s)

@@ -30,6 +30,7 @@ HIP_YAW_PITCH = JOINT_INDEX["LHipYawPitch"]  # the one motor both legs' HipYawPi
 YAW_STEP = 0.5
 YAW_TOLERANCE_RAD = 1e-3
 COM_TOLERANCE_M = 2e-4
+ANCHOR_TOLERANCE_M = 2e-4
 ANKLE_LINKS = {"left": "l_ankle", "right": "r_ankle"}
 PREFIX = {"left": "L", "right": "R"}
 
@@ -226,7 +227,10 @@ class KickBody:
                 break
             com_error = (np.asarray(com_target) - com_xy if com_target is not None
                          else np.zeros(2))
-            if abs(residual) < YAW_TOLERANCE_RAD and np.linalg.norm(com_error) < COM_TOLERANCE_M:
+            anchor_miss = (0.0 if anchor_target is None else float(np.linalg.norm(
+                self._anchor_shift(getattr(legs, kick), pelvis, kick_ankle, anchor, anchor_target))))
+            if (abs(residual) < YAW_TOLERANCE_RAD and np.linalg.norm(com_error) < COM_TOLERANCE_M
+                    and anchor_miss < ANCHOR_TOLERANCE_M):
                 break
             if k == iterations - 1:
                 break  # the pelvis returned is the one the joints were solved with
