@@ -8,9 +8,13 @@ contact time, fall) is read here, on the simulator side, for the result.
 """
 from __future__ import annotations
 
+import itertools
 import math
-import os
+import tempfile
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -50,16 +54,22 @@ class KickTrial:
     kicker: str = "omni"  # omni: the omnidirectional kick; keyframe: the baseline
 
 
-def write_kick_params(spec) -> str:
-    """Write a KickSpec to a fresh temporary YAML file (for trials with changed parameters)."""
-    import tempfile
-
+@contextmanager
+def kick_params_files() -> Iterator[Callable[..., str]]:
+    """For trials with changed kick parameters: yields `write(spec) -> path`, which writes a
+    KickSpec to a fresh YAML file; every file written is removed on leaving the block (so
+    run the trials inside it)."""
     import yaml
 
-    handle, path = tempfile.mkstemp(prefix="kick_params_", suffix=".yaml")
-    with os.fdopen(handle, "w") as out:
-        yaml.safe_dump(spec.model_dump(mode="json"), out, sort_keys=False)
-    return path
+    with tempfile.TemporaryDirectory(prefix="kick_params_") as directory:
+        names = itertools.count()
+
+        def write(spec) -> str:
+            path = Path(directory) / f"kick_params_{next(names)}.yaml"
+            path.write_text(yaml.safe_dump(spec.model_dump(mode="json"), sort_keys=False))
+            return str(path)
+
+        yield write
 
 
 def trial_settings(trial: KickTrial) -> TrialSpec:

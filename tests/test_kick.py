@@ -481,6 +481,21 @@ def test_bench_kick_trials_use_the_trial_settings_of_the_given_bench_config(tmp_
         KickBenchSpec, BENCH_CONFIG).trial.timeout_s
 
 
+def test_changed_kick_parameter_files_load_as_written_and_are_removed_after_use(spec):
+    """The benchmarks and the optimiser hand trials changed kick parameters as files; they
+    used to stay in the temporary directory, one per curve, duration or rollout."""
+    from pathlib import Path
+
+    from sim.kick_trial import kick_params_files
+
+    changed = spec.model_copy(update={"curve": "linear"})
+    with kick_params_files() as write:
+        paths = [Path(write(spec)), Path(write(changed))]
+        assert paths[0] != paths[1]
+        assert load(KickSpec, paths[1]) == changed
+    assert not any(path.exists() for path in paths) and not paths[0].parent.exists()
+
+
 def _plan_at(lean, spec, ball_s, direction_deg, distance_m=None):
     planner, posture, home = lean
     plan = planner.plan("left", posture.pelvis, home, posture.joints,

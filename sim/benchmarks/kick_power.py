@@ -21,7 +21,7 @@ from configs.kick_schema import KickSpec, PowerPoint
 from sim.benchmarks.kick import BENCH_CONFIG, trial_seed
 from sim.commands import CommandError
 from sim.commands.common import add_common, positive_int, write_json
-from sim.kick_trial import KickTrial, run_trial_job, write_kick_params
+from sim.kick_trial import KickTrial, kick_params_files, run_trial_job
 from sim.parallel import run_many
 
 
@@ -70,12 +70,13 @@ def measure(args, bench) -> dict:
 
 def calibrate(args, bench) -> dict:
     base = load(KickSpec, args.params or CONFIG_DIR / "kick.yaml")
-    jobs = []
-    for k, duration in enumerate(bench.power.sweep_durations_s):
-        params = write_kick_params(base.model_copy(update={"table1": base.table1.model_copy(
-            update={"duration_s": duration})}))
-        jobs += _trials(bench, args.seed, args.trials, 1000 + k, params_path=params)
-    results = run_many(run_trial_job, jobs, args.workers, progress="sweep")
+    with kick_params_files() as write:
+        jobs = []
+        for k, duration in enumerate(bench.power.sweep_durations_s):
+            params = write(base.model_copy(update={"table1": base.table1.model_copy(
+                update={"duration_s": duration})}))
+            jobs += _trials(bench, args.seed, args.trials, 1000 + k, params_path=params)
+        results = run_many(run_trial_job, jobs, args.workers, progress="sweep")
     sweep = []
     for k, duration in enumerate(bench.power.sweep_durations_s):
         reached = [r["distance_m"] for r in results[k * args.trials:(k + 1) * args.trials]

@@ -20,7 +20,7 @@ from configs.bench_schema import KickBenchSpec
 from configs.kick_schema import KickSpec
 from sim.benchmarks.kick import BENCH_CONFIG, trial_seed
 from sim.commands.common import add_common, positive_int, write_json
-from sim.kick_trial import KickTrial, run_kick_trial, write_kick_params
+from sim.kick_trial import KickTrial, kick_params_files, run_kick_trial
 from sim.parallel import run_many
 
 CURVES = ("linear", "quadratic", "cubic")
@@ -73,13 +73,14 @@ def tracking_errors_mm(kicks: list[dict]) -> dict:
 def run(args: argparse.Namespace) -> int:
     base = load(KickSpec, CONFIG_DIR / "kick.yaml")
     bench = load(KickBenchSpec, BENCH_CONFIG)
-    jobs = []
-    for k, curve in enumerate(CURVES):
-        params = write_kick_params(base.model_copy(update={"curve": curve}))
-        jobs += [asdict(KickTrial(ball_xy=bench.path_ball_m, direction_deg=0.0, foot="right",
-                                  seed=trial_seed(args.seed, k, i), params_path=params))
-                 for i in range(bench.path_trials)]
-    results = run_many(run_path_job, jobs, args.workers, progress="kicks")
+    with kick_params_files() as write:
+        jobs = []
+        for k, curve in enumerate(CURVES):
+            params = write(base.model_copy(update={"curve": curve}))
+            jobs += [asdict(KickTrial(ball_xy=bench.path_ball_m, direction_deg=0.0, foot="right",
+                                      seed=trial_seed(args.seed, k, i), params_path=params))
+                     for i in range(bench.path_trials)]
+        results = run_many(run_path_job, jobs, args.workers, progress="kicks")
     summary = {"rms_tracking_error_mm": {}, "max_tracking_error_mm": {},
                "rms_by_kick_mm": {}, "kicks_per_curve": bench.path_trials}
     curves = {}

@@ -20,7 +20,7 @@ from configs.bench_schema import KickBenchSpec
 from configs.kick_schema import KickSpec
 from sim.benchmarks.kick import BENCH_CONFIG, trial_seed
 from sim.commands.common import add_common, positive_int, write_json
-from sim.kick_trial import KickTrial, run_trial_job, write_kick_params
+from sim.kick_trial import KickTrial, kick_params_files, run_trial_job
 from sim.parallel import run_many
 
 
@@ -33,20 +33,19 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     return parser
 
 
-def fixed_kick_params() -> str:
+def fixed_kick_spec() -> KickSpec:
     """configs/kick.yaml with the foot orientation fixed to the front, no shortening and no
     walk before the kick: Fig. 8 maps the kick from where the robot stands."""
     spec = load(KickSpec, CONFIG_DIR / "kick.yaml")
-    return write_kick_params(spec.model_copy(update={
+    return spec.model_copy(update={
         "table1": spec.table1.model_copy(update={"foot_orientation_deg": 0.0}),
         "planning": spec.planning.model_copy(update={"run_scales": [1.0]}),
-        "reposition": spec.reposition.model_copy(update={"enabled": False})}))
+        "reposition": spec.reposition.model_copy(update={"enabled": False})})
 
 
 def run(args: argparse.Namespace) -> int:
     bench = load(KickBenchSpec, args.bench_config)
     s = bench.sensitivity
-    params = fixed_kick_params()
     xs = np.arange(s.x_range[0], s.x_range[1] + 1e-9, s.step_m)
     ys = np.arange(s.y_range[0], s.y_range[1] + 1e-9, s.step_m)
     nominal_xy = bench.nominal_xy
@@ -55,11 +54,13 @@ def run(args: argparse.Namespace) -> int:
     nominal_xys = [tuple(np.asarray(nominal_xy) + rng.uniform(-jitter, jitter, 2))
                    for _ in range(s.nominal_trials)]
     grid = [(float(x), float(y)) for x in xs for y in ys] + nominal_xys
-    jobs = [asdict(KickTrial(ball_xy=xy, direction_deg=s.direction_deg, foot=s.foot,
-                             seed=trial_seed(args.seed, i), params_path=str(params),
-                             bench_config=str(args.bench_config)))
-            for i, xy in enumerate(grid)]
-    results = run_many(run_trial_job, jobs, args.workers, progress="grid")
+    with kick_params_files() as write:
+        params = write(fixed_kick_spec())
+        jobs = [asdict(KickTrial(ball_xy=xy, direction_deg=s.direction_deg, foot=s.foot,
+                                 seed=trial_seed(args.seed, i), params_path=params,
+                                 bench_config=str(args.bench_config)))
+                for i, xy in enumerate(grid)]
+        results = run_many(run_trial_job, jobs, args.workers, progress="grid")
     grid_points = len(xs) * len(ys)
     results, nominal = results[:grid_points], results[grid_points:]
     nominal_distance = float(np.mean([r["distance_m"] for r in nominal]))

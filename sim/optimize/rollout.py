@@ -8,8 +8,6 @@ rollout's result does not depend on which worker runs it, or when.
 """
 from __future__ import annotations
 
-import os
-
 from configs.kick_schema import KickSpec
 from configs.optimize_schema import RolloutSpec
 from sim.benchmarks.kick import jittered, trial_seed
@@ -33,13 +31,11 @@ def make_job(kick: KickSpec, spec: RolloutSpec, direction_deg: float, seed: int)
 
 def kick_rollout(job: dict) -> dict:
     """Run the job's kick (no walk to a ball spot) and return the result's RESULT_KEYS."""
-    from sim.kick_trial import KickTrial, run_kick_trial, write_kick_params
+    from sim.kick_trial import KickTrial, kick_params_files, run_kick_trial
 
-    path = write_kick_params(KickSpec.model_validate(job["kick"]))
-    try:
+    with kick_params_files() as write:
         result = run_kick_trial(KickTrial(
             ball_xy=tuple(job["ball_xy"]), direction_deg=job["direction_deg"], foot=job["foot"],
-            seed=job["seed"], noise=job["noise"], params_path=path, reposition=False))
-    finally:
-        os.unlink(path)
+            seed=job["seed"], noise=job["noise"], params_path=write(KickSpec.model_validate(job["kick"])),
+            reposition=False))
     return {key: result.get(key) for key in RESULT_KEYS}
