@@ -78,6 +78,13 @@ cruise_ramp: 0.15
 phases:
   lean_s: 0.7           # shift the CoM over the support foot
   raise_s: 0.35         # lift the kicking foot to the curve start
+  # ... taking longer where the carry's route is longer than this covers in raise_s (m/s,
+  # mean along the route): 9 to 12 cm for most kicks, 17 cm for the side kick from #1, whose
+  # leg swing in 0.35 s pitched the torso 4.6 deg and turned the support sole by up to 3.6
+  # deg before the Kick phase (bench kick, seed 0). With a 0.5 s Raise for every kick, 10
+  # kicks each from #1 toward +90 / -90 spread 102 / 50 mm (seed 0) and 97 / 69 (seed 1)
+  # against 181 / 56 and 133 / 250; from #2 toward +90 and -90, 83 / 56 against 67 / 58.
+  carry_speed_mps: 0.35
   raise_hold_s: 0.06    # ... and hold it there: the servos lag, and without the hold the Kick
                         # phase started with the foot 12 mm below the curve (bench path, cubic)
   return_s: 0.6        # back above its place, not touching the ground

@@ -60,7 +60,10 @@ class Table1Override(Strict):
 
 class Phases(Strict):
     lean_s: float = Field(gt=0)
-    raise_s: float = Field(gt=0)
+    raise_s: float = Field(gt=0, description="the Raise's carry to the curve start, at least")
+    carry_speed_mps: float = Field(gt=0, description=(
+        "the carry's mean speed along its route, at most: a longer route takes longer than "
+        "raise_s"))
     raise_hold_s: float = Field(ge=0, description="the foot held at the curve start after Raise")
     return_s: float = Field(gt=0)
     unraise_s: float = Field(gt=0)

@@ -818,11 +818,26 @@ def test_an_anchor_weight_of_zero_holds_the_ankle_as_no_anchor_does(lean, spec):
     assert not np.allclose(full.joints, free.joints, atol=1e-4)  # the anchor does matter here
 
 
+def test_a_long_carry_takes_longer_than_raise_s_at_the_carry_speed(lean, spec):
+    """The forward kick's carry (about 9 cm) fits raise_s; the side kick's from between the
+    feet (17 cm, sideways first, then forward) is slowed to carry_speed_mps, and the kick
+    executes the Raise it planned."""
+    _, posture, forward = _plan_at(lean, spec, (0.15, -0.10), 0.0)
+    assert forward.raise_s == spec.phases.raise_s
+    planner, posture, across = _plan_at(lean, spec, (0.15, -0.05), 90.0)
+    points = np.array([across.raise_curve(t) for t in np.linspace(0.0, 1.0, 400)])
+    length = float(np.sum(np.linalg.norm(np.diff(points, axis=0), axis=1)))
+    assert across.raise_s == pytest.approx(length / spec.phases.carry_speed_mps, rel=0.01)
+    assert across.raise_s > 1.3 * spec.phases.raise_s
+    kick = _kick_in_phase(spec, planner.body, posture, across, Phase.RAISE, planner)
+    assert kick._duration(Phase.RAISE) == pytest.approx(across.raise_s + spec.phases.raise_hold_s)
+
+
 def _executed_raise_soles(planner, spec, posture, plan, ts):
     """The kicking soles (S) that OmniKick commands in its Raise phase where it is at raise
     curve parameters `ts` (left foot supporting, as after the `lean` fixture)."""
     kick = _kick_in_phase(spec, planner.body, posture, plan, Phase.RAISE, planner)
-    carry = spec.phases.raise_s / (spec.phases.raise_s + spec.phases.raise_hold_s)
+    carry = plan.raise_s / (plan.raise_s + spec.phases.raise_hold_s)
     soles = []
     for t in ts:
         kick._hip_yaw_pitch_history = []  # each point as the planner checks it, on its own

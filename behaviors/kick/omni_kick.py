@@ -211,7 +211,7 @@ class OmniKick(Behavior):
             t1 = self.table1
             kick = t1.duration_s * inverse_time_law(self.spec.time_law, t1.a / (t1.a + t1.b),
                                                     ramp=self.spec.cruise_ramp)
-        raise_s = ph.raise_s + ph.raise_hold_s
+        raise_s = (self.plan.raise_s if self.plan is not None else ph.raise_s) + ph.raise_hold_s
         remaining = {Phase.LEAN: ph.lean_s + raise_s, Phase.RAISE: raise_s}
         elapsed = self._time_s - self._phase_start
         return max(0.0, remaining.get(self.phase, 0.0) - elapsed) + kick
@@ -226,7 +226,7 @@ class OmniKick(Behavior):
 
     def _duration(self, phase: Phase) -> float:
         ph = self.spec.phases
-        return {Phase.LEAN: ph.lean_s, Phase.RAISE: ph.raise_s + ph.raise_hold_s,
+        return {Phase.LEAN: ph.lean_s, Phase.RAISE: self.plan.raise_s + ph.raise_hold_s,
                 Phase.KICK: self.plan.table1.duration_s, Phase.RETURN: ph.return_s,
                 Phase.UNRAISE: ph.unraise_s}.get(phase, 0.0)
 
@@ -300,7 +300,7 @@ class OmniKick(Behavior):
                                    p.com_iterations, p.yaw_iterations, yaw_window=window,
                                    yaw_hold=self._hip_yaw_pitch_hold())
         if self.phase == Phase.RAISE:  # along the carry, then held at the curve start
-            carried = min(1.0, s * self._duration(Phase.RAISE) / self.spec.phases.raise_s)
+            carried = min(1.0, s * self._duration(Phase.RAISE) / plan.raise_s)
             # anchored on the striking point by the end of the carry, as in the Kick phase:
             # where the IK must tilt the sole at the curve start, the Kick phase would otherwise
             # begin with a jump of the striking point (the toes 12 mm low for the forward

@@ -81,6 +81,9 @@ class KickPlan:
     # to its kicking yaw and back (configs/kick.yaml phases.raise_turn, return_turn).
     raise_turn: tuple[float, float]
     return_turn: tuple[float, float]
+    # The Raise's carry to the curve start (s; the hold follows): phases.raise_s, longer for
+    # a route that phases.carry_speed_mps would not cover in it (KickPlanner.carry_duration).
+    raise_s: float = field(kw_only=True)
     # Where the CoM's ground projection is kept in single support (S, m): every checked
     # posture is balanced on it, as the executed ones are.
     com_target: np.ndarray = field(kw_only=True)
@@ -212,6 +215,7 @@ def wrap(angle: float) -> float:
 
 
 FACE_EDGE_M = 0.01  # a shifted striking point stays this far from the ends of its face
+CARRY_LENGTH_SAMPLES = 50  # points along a carry route to measure its length by
 
 
 def strike_point(polygon: np.ndarray, foot_orientation: float, face_height: float,
@@ -377,7 +381,19 @@ class KickPlanner:
                         kick_timing=KickTiming.of_time_law(self.spec.time_law,
                                                           ramp=self.spec.cruise_ramp),
                         raise_turn=tuple(ph.raise_turn), return_turn=tuple(ph.return_turn),
-                        com_target=np.asarray(com_target, float))
+                        com_target=np.asarray(com_target, float),
+                        raise_s=self.carry_duration(raise_curve))
+
+    def carry_duration(self, route: CompositePath) -> float:
+        """Seconds for the Raise's carry along `route` (S, m): phases.raise_s, or longer where
+        the route is longer than phases.carry_speed_mps covers in it. Carried 17 cm in 0.35 s
+        (the side kick from #1, sideways first, then forward), the leg's swing pitched the
+        torso 4.6 deg forward and back, and the support sole turned by up to 3.6 deg before
+        the Kick phase began (bench kick, seed 0); the ball's distance went with that turn."""
+        ph = self.spec.phases
+        points = np.array([route(float(t)) for t in np.linspace(0.0, 1.0, CARRY_LENGTH_SAMPLES)])
+        length = float(np.sum(np.linalg.norm(np.diff(points, axis=0), axis=1)))
+        return max(ph.raise_s, length / ph.carry_speed_mps)
 
     def _carry_routes(self, start: np.ndarray, end: np.ndarray, ball: np.ndarray,
                       kick_side: str, support: str, forward_first: bool = True
@@ -555,6 +571,7 @@ class KickPlanner:
                                               times["raise"], history)
         if problem is not None:
             return f"raise: {problem}"
+        times = self._check_times(plan, ts)  # the raise route chosen sets when the Kick starts
         before = len(history)
         problem, _, clearance = self._check_poses(
             plan, kick_poses, pelvis, joints, on_kick_curve=True, max_tilts_deg=tilts,
@@ -580,10 +597,10 @@ class KickPlanner:
         of the checked values (measured while the motors' targets stepped at each cycle's start,
         configs/sim.yaml)."""
         ph = self.spec.phases
-        kick_start = ph.raise_s + ph.raise_hold_s
+        kick_start = plan.raise_s + ph.raise_hold_s
         return_start = kick_start + plan.table1.duration_s
         return {
-            "raise": [ph.raise_s * inverse_time_law("smoothstep", float(t)) for t in ts],
+            "raise": [plan.raise_s * inverse_time_law("smoothstep", float(t)) for t in ts],
             "kick": [kick_start + plan.table1.duration_s * plan.kick_timing.fraction_at(float(t))
                      for t in ts],
             "return": [return_start + ph.return_s * inverse_time_law("smoothstep", float(t))
@@ -605,6 +622,9 @@ class KickPlanner:
             for route in self._carry_routes(start, end, plan.ball, plan.kick, plan.support,
                                             forward):
                 setattr(plan, f"{name}_curve", route)
+                if forward:  # the route's length sets the carry's duration
+                    plan.raise_s = self.carry_duration(route)
+                    times = self._check_times(plan, ts)["raise"]
                 poses = [getattr(plan, f"sole_on_{name}_curve")(t) for t in ts]
                 weights = ([raise_anchor_weight(t, p.raise_anchor_from) for t in ts]
                            if forward else None)
