@@ -79,11 +79,11 @@ phases:
   lean_s: 0.7           # shift the CoM over the support foot
   raise_s: 0.35         # lift the kicking foot to the curve start
   # ... taking longer where the carry's route is longer than this covers in raise_s (m/s,
-  # mean along the route): 9 to 12 cm for most kicks, 17 cm for the side kick from #1, whose
-  # leg swing in 0.35 s pitched the torso 4.6 deg and turned the support sole by up to 3.6
-  # deg before the Kick phase (bench kick, seed 0). With a 0.5 s Raise for every kick, 10
-  # kicks each from #1 toward +90 / -90 spread 102 / 50 mm (seed 0) and 97 / 69 (seed 1)
-  # against 181 / 56 and 133 / 250; from #2 toward +90 and -90, 83 / 56 against 67 / 58.
+  # mean along the route): 8 to 12 cm for most kicks, 17 cm for the side kick from #1 (about
+  # 0.5 s), whose leg swing in 0.35 s pitched the torso 4.6 deg and turned the support sole
+  # by up to 3.6 deg before the Kick phase. bench kick, #1 toward +90 / -90, seeds 0 and 1:
+  # 121 / 49 and 90 / 60 mm spread against 181 / 56 and 133 / 250 with 0.35 s (trees 8927403,
+  # efbbef6). A 0.5 s Raise for every kick also widened #2 toward +90 (seed 0: 83 mm, 67).
   carry_speed_mps: 0.35
   raise_hold_s: 0.06    # ... and hold it there: the servos lag, and without the hold the Kick
                         # phase started with the foot 12 mm below the curve (bench path, cubic)
@@ -101,7 +101,7 @@ phases:
   # down is then spread over the CoM's move.
   touchdown_load_n: 8.0
   # The kicking foot turns to its kicking yaw between these fractions of the Raise's carry
-  # (raise_s) and back between these of the Return, smoothly in time. The turn was once
+  # (the plan's raise_s: phases.raise_s or longer, carry_speed_mps) and back between these of the Return, smoothly in time. The turn was once
   # squeezed into 0.15 s of the Raise (up to 7 rad/s of the sole, past what HipYawPitch can
   # turn) and the support sole spun on the ground under it, by up to 13 deg before the strike.
   raise_turn: [0.2, 1.0]    # from once the foot is off the ground to the curve's start
@@ -214,6 +214,10 @@ planning:
   carry_miss_m: 0.015
   max_reach_m: 0.35           # balls farther than this from the support sole are refused
   replan_threshold_m: 0.03    # during Lean; once the foot is off the ground the plan holds
+  # A rolling ball is planned for where it will be at contact, which the plan itself sets
+  # (its Raise lasts 0.35 to about 0.55 s, its Kick phase may be slowed): planned with another
+  # plan's timing, it is planned once more with its own when the two differ by more than this.
+  contact_prediction_tolerance_m: 0.01
   max_ball_speed_mps: 0.6
   rest_speed_mps: 0.05        # below this the estimate's velocity is noise: no prediction
   com_offset_m: [0.0, -0.01]    # where the CoM is kept: from the support sole's centre (y mirrored for the right foot)

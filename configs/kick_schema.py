@@ -149,6 +149,9 @@ class PlanningSpec(Strict):
     max_reach_m: float = Field(gt=0, description="balls farther from the support sole are refused")
     foot_clearance_m: float = Field(ge=0, description="between the feet, seen from above")
     replan_threshold_m: float = Field(gt=0, description="ball displacement that triggers it")
+    contact_prediction_tolerance_m: float = Field(gt=0, description=(
+        "a rolling ball planned for where it would be at a contact time other than the plan's "
+        "own is planned for again when the two predictions differ by more than this"))
     max_ball_speed_mps: float = Field(gt=0, description="faster balls are not kicked")
     rest_speed_mps: float = Field(ge=0, description="slower balls are taken to be at rest")
     com_offset_m: tuple[float, float] = Field(description="CoM target from the support sole centre (m), y to the left for the left foot, mirrored for the right")

@@ -115,6 +115,19 @@ def test_a_soft_ball_contact_needs_both_its_stiffness_and_damping(tmp_path):
         load(SimSpec, tmp_path / "sim.yaml")
 
 
+@pytest.mark.parametrize("line, bad, key", [
+    ("  carry_speed_mps: 0.35\n", "  carry_speed_mps: 0.0\n", r"phases\.carry_speed_mps"),
+    ("  contact_prediction_tolerance_m: 0.01\n", "  contact_prediction_tolerance_m: -0.01\n",
+     r"planning\.contact_prediction_tolerance_m"),
+])
+def test_the_carry_speed_and_the_contact_prediction_tolerance_must_be_positive(tmp_path, line,
+                                                                               bad, key):
+    text = (CONFIG_DIR / "kick.yaml").read_text()
+    assert line in text
+    with pytest.raises(ConfigError, match=r"bad\.yaml.*" + key + r".*greater than 0"):
+        load(KickSpec, _write(tmp_path, text.replace(line, bad)))
+
+
 def test_a_carried_foots_allowed_miss_must_stay_below_the_give_up_miss(tmp_path):
     text = (CONFIG_DIR / "kick.yaml").read_text()
     assert "  carry_miss_m: 0.015\n" in text

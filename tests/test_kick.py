@@ -606,7 +606,7 @@ def test_kick_postures_do_not_flip_between_neighbouring_curve_points(lean, spec,
     feet), solving each posture from the previous one's pelvis flipped the knee by 16 deg
     every step; from kick_warm_start the joint path is continuous (and was not at the check
     points, where the solve stopped before the anchor held: 4.5 deg of knee at the side
-    kick's, see test_a_solve_started_from_its_own_answer_still_holds_the_anchor)."""
+    kick's, see test_a_solve_started_from_a_settled_pelvis_still_holds_the_anchor)."""
     planner, posture, plan = _plan_at(lean, spec, ball_s, direction_deg)
     p = spec.planning
     path = [planner.body.solve("left", plan.kick_warm_start(t), plan.sole_on_kick_curve(t),
@@ -831,6 +831,30 @@ def test_a_long_carry_takes_longer_than_raise_s_at_the_carry_speed(lean, spec):
     assert across.raise_s > 1.3 * spec.phases.raise_s
     kick = _kick_in_phase(spec, planner.body, posture, across, Phase.RAISE, planner)
     assert kick._duration(Phase.RAISE) == pytest.approx(across.raise_s + spec.phases.raise_hold_s)
+
+
+def test_a_rolling_ball_is_planned_for_where_it_will_be_at_the_plans_own_contact(
+        lean, spec, body, monkeypatch):
+    """The first plan predicts the ball with a 0.35 s Raise; the side kick from #1 plans a
+    longer one, so a rolling ball is planned for again where it will be at that plan's own
+    contact time. A ball at rest is not."""
+    from types import SimpleNamespace
+
+    planner, posture, plan = _plan_at(lean, spec, (0.15, -0.05), 90.0)
+    kick = _kick_in_phase(spec, body, posture, None, Phase.LEAN, planner)
+    kick.table1, kick._time_s, kick._phase_start = table1_for(spec, 90.0), 0.0, 0.0
+    assumed, own = kick._time_to_contact(), kick._time_to_contact(plan)
+    assert own > assumed + 0.1
+    speed, asked = 0.3, []
+    monkeypatch.setattr(kick, "_ball_in_s", lambda world, ahead_s: np.array(
+        [0.15 + speed * ahead_s, -0.05, BALL_RADIUS]))
+    monkeypatch.setattr(kick, "_plan_for", lambda ball: asked.append(ball) or "planned again")
+    rolling = SimpleNamespace(ball=SimpleNamespace(speed=speed))
+    assert kick._on_its_own_timing(rolling, plan, assumed) == "planned again"
+    assert asked[0][0] == pytest.approx(0.15 + speed * own)
+    asked.clear()
+    at_rest = SimpleNamespace(ball=SimpleNamespace(speed=0.01))
+    assert kick._on_its_own_timing(at_rest, plan, assumed) is plan and not asked
 
 
 def _executed_raise_soles(planner, spec, posture, plan, ts):

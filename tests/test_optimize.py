@@ -265,6 +265,19 @@ def test_a_corrupt_checkpoint_is_one_line_and_exit_2(tmp_path, content):
     assert len(result.stderr.strip().splitlines()) == 1, result.stderr
 
 
+def test_a_checkpoint_whose_kick_parameters_no_longer_load_is_one_line_and_exit_2(
+        tmp_path, spec, kick):
+    """A checkpoint written before a kick parameter was added (phases.carry_speed_mps)."""
+    optimise(spec, kick, 8, Execution("local", None, 1), checkpoint=tmp_path / "c.pkl")
+    data = pickle.loads((tmp_path / "c.pkl").read_bytes())
+    del data["state"].kick["phases"]["carry_speed_mps"]
+    (tmp_path / "c.pkl").write_bytes(pickle.dumps(data))
+    result = cli("optimize", "kick", "--resume", tmp_path / "c.pkl")
+    assert result.returncode == 2, result.stderr
+    assert "KickSpec no longer loads (phases.carry_speed_mps: Field required)" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1, result.stderr
+
+
 def test_resume_rejects_other_run_settings(tmp_path, spec, kick):
     optimise(spec, kick, 8, Execution("local", None, 1), checkpoint=tmp_path / "c.pkl")
     result = cli("optimize", "kick", "--resume", tmp_path / "c.pkl", "--objective", "distance")

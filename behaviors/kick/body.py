@@ -9,7 +9,11 @@ motor. Two things are then made consistent, iteratively:
 * the pelvis yaw: with HipYawPitch imposed by the kicking leg, the support leg cannot keep its
   foot's yaw, so the pelvis turns about the support foot by the support leg's yaw residual;
 * the balance: the pelvis is shifted until the whole-body centre of mass (Pinocchio) projects
-  onto the target point of the support sole.
+  onto the target point of the support sole;
+
+and, when an anchor is given (the striking point), the kicking ankle's target is moved so that
+the anchor stays on its path where the IK tilts the sole. The iterations end when all of them
+hold (or after a fixed number).
 
 Poses are 4x4 homogeneous matrices (m); angles rad.
 """

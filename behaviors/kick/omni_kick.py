@@ -141,18 +141,36 @@ class OmniKick(Behavior):
         lean_pelvis = self.pelvis_start.copy()
         lean_pelvis[2, 3] = self.spec.phases.pelvis_height_m
         self.com_start = self.body.com_xy(self.start_joints, self.pelvis_start)
-        ball = self._ball_in_s(world, self._time_to_contact())
+        assumed_s = self._time_to_contact()
+        ball = self._ball_in_s(world, assumed_s)
         lean_to_spot = self._lean_to_spot(ball)
         self.log.lean_to_spot_m = float(lean_to_spot[0])
         self.com_target = self.planner.com_target(support) + lean_to_spot
         self.lean = self.body.solve(support, lean_pelvis, self.home, self.start_joints,
                                     self.com_target, p.com_iterations, p.yaw_iterations)
-        plan = self.planner.plan(support, self.lean.pelvis, self.home, self.lean.joints,
-                                 ball, self._direction_in_s(), self.table1, self.com_target)
+        plan = self._plan_for(ball)
         if isinstance(plan, Refusal):
             return plan
-        self.plan = self.log.plan = plan
+        self.plan = self.log.plan = self._on_its_own_timing(world, plan, assumed_s)
         return None
+
+    def _plan_for(self, ball_s: np.ndarray) -> KickPlan | Refusal:
+        """A plan from the Lean's posture for the ball at `ball_s` (S, m)."""
+        return self.planner.plan(self.support, self.lean.pelvis, self.home, self.lean.joints,
+                                 ball_s, self._direction_in_s(), self.table1, self.com_target)
+
+    def _on_its_own_timing(self, world: "WorldModel", plan: KickPlan,
+                           assumed_s: float) -> KickPlan:
+        """`plan`, made for the ball predicted `assumed_s` from now, or, for a rolling ball whose
+        prediction at the plan's own time to contact lies more than
+        `contact_prediction_tolerance_m` away, the plan made again for that (if it can be)."""
+        own_s = self._time_to_contact(plan)
+        shift = world.ball.speed * abs(own_s - assumed_s)
+        if (world.ball.speed <= self.spec.planning.rest_speed_mps
+                or shift <= self.spec.planning.contact_prediction_tolerance_m):
+            return plan
+        again = self._plan_for(self._ball_in_s(world, own_s))
+        return plan if isinstance(again, Refusal) else again
 
     def _lean_to_spot(self, ball_s: np.ndarray) -> np.ndarray:
         """The shift (S, m) of the CoM target, and with it of the hips, that a far kick makes
@@ -202,16 +220,18 @@ class OmniKick(Behavior):
         xy = (robot_in_s @ np.array([position[0], position[1], 0.0, 1.0]))[:2]
         return np.array([xy[0], xy[1], self.planner.ball_radius])
 
-    def _time_to_contact(self) -> float:
-        """Seconds from now to the planned contact (the phases still to run)."""
+    def _time_to_contact(self, plan: KickPlan | None = None) -> float:
+        """Seconds from now to the contact of `plan` (default: the current plan) in the
+        phases still to run."""
         ph = self.spec.phases
-        if self.plan is not None:
-            kick = self.plan.contact_time_s()
+        plan = plan if plan is not None else self.plan
+        if plan is not None:
+            kick = plan.contact_time_s()
         else:  # before the first plan: Table 1's timing
             t1 = self.table1
             kick = t1.duration_s * inverse_time_law(self.spec.time_law, t1.a / (t1.a + t1.b),
                                                     ramp=self.spec.cruise_ramp)
-        raise_s = (self.plan.raise_s if self.plan is not None else ph.raise_s) + ph.raise_hold_s
+        raise_s = (plan.raise_s if plan is not None else ph.raise_s) + ph.raise_hold_s
         remaining = {Phase.LEAN: ph.lean_s + raise_s, Phase.RAISE: raise_s}
         elapsed = self._time_s - self._phase_start
         return max(0.0, remaining.get(self.phase, 0.0) - elapsed) + kick
@@ -417,18 +437,17 @@ class OmniKick(Behavior):
         foot is off the ground the plan holds: the swing is too short to change course."""
         if not world.ball.known:
             return
-        predicted = self._ball_in_s(world, self._time_to_contact())
+        assumed_s = self._time_to_contact()
+        predicted = self._ball_in_s(world, assumed_s)
         moved = float(np.linalg.norm(predicted[:2] - self.plan.ball[:2]))
         if moved < self.spec.planning.replan_threshold_m:
             return
-        plan = self.planner.plan(self.support, self.lean.pelvis, self.home, self.lean.joints,
-                                 predicted, self._direction_in_s(), self.table1,
-                                 self.com_target)
+        plan = self._plan_for(predicted)
         if isinstance(plan, Refusal):
             self._abort(f"the ball moved {100 * moved:.0f} cm and is out of reach: {plan.reason}",
                         world.time_s)
             return
-        self.plan = self.log.plan = plan
+        self.plan = self.log.plan = self._on_its_own_timing(world, plan, assumed_s)
         self.log.replans += 1
 
     def _abort(self, reason: str, time_s: float) -> None:

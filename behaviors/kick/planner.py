@@ -561,7 +561,7 @@ class KickPlanner:
                                           max_tilts_deg=tilts, keep_pelvises=False)
         if problem is not None:
             return f"kick curve: {problem}"
-        times = self._check_times(plan, ts)
+        times = self._check_times(plan, ts)  # the raise's are redone for each route tried
         start = float(joints[HIP_YAW_PITCH])
         history = [(-1.0, start), (0.0, start)]  # at rest at the Raise's start
         home, first = plan.raise_curve(0.0), plan.sole_on_kick_curve(0.0)[:3, 3]

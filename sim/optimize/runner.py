@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import Callable
 
 from cmaes import CMA
+from pydantic import ValidationError
 from tqdm import tqdm
 
 from configs.kick_schema import KickSpec
@@ -309,5 +310,14 @@ def load_checkpoint(path: Path) -> State:
     if data.get("version") != CHECKPOINT_VERSION:
         raise CheckpointError(f"{path}: checkpoint version {data.get('version')}, expected "
                               f"{CHECKPOINT_VERSION}")
-    return data["state"]
+    state = data["state"]
+    for schema, values in ((OptimizeSpec, state.spec), (KickSpec, state.kick)):
+        try:
+            schema.model_validate(values)
+        except ValidationError as exc:  # written by a version with other parameters
+            error = exc.errors()[0]
+            where = ".".join(str(part) for part in error["loc"])
+            raise CheckpointError(f"{path}: its {schema.__name__} no longer loads ({where}: "
+                                  f"{error['msg']}); start a new run") from None
+    return state
 
