@@ -6,7 +6,7 @@ from math import comb
 import numpy as np
 import pytest
 
-from behaviors.motion.bezier import BezierCurve
+from behaviors.motion.bezier import BezierCurve, CompositePath
 
 
 def reference(points, t):
@@ -41,6 +41,15 @@ def test_derivative_matches_finite_differences():
     line = BezierCurve([[0, 0], [2, 1]])
     assert line.derivative(0.3) == pytest.approx([2, 1])
     assert line.length() == pytest.approx(np.sqrt(5))
+
+
+def test_a_composite_path_runs_its_curves_in_turn_by_their_length():
+    """Two legs of an L, 3 and 1 long: the first gets 3/4 of the parameter."""
+    path = CompositePath([BezierCurve([[0, 0], [3, 0]]), BezierCurve([[3, 0], [3, 1]])])
+    assert path.length() == pytest.approx(4.0)
+    assert path(0.375) == pytest.approx([1.5, 0.0])
+    assert path(0.75) == pytest.approx([3.0, 0.0])
+    assert path(0.875) == pytest.approx([3.0, 0.5])
 
 
 def test_bad_control_points_are_rejected():

@@ -215,7 +215,6 @@ def wrap(angle: float) -> float:
 
 
 FACE_EDGE_M = 0.01  # a shifted striking point stays this far from the ends of its face
-CARRY_LENGTH_SAMPLES = 50  # points along a carry route to measure its length by
 
 
 def strike_point(polygon: np.ndarray, foot_orientation: float, face_height: float,
@@ -391,9 +390,7 @@ class KickPlanner:
         torso 4.6 deg forward and back, and the support sole turned by up to 3.6 deg before
         the Kick phase began (bench kick, seed 0); the ball's distance went with that turn."""
         ph = self.spec.phases
-        points = np.array([route(float(t)) for t in np.linspace(0.0, 1.0, CARRY_LENGTH_SAMPLES)])
-        length = float(np.sum(np.linalg.norm(np.diff(points, axis=0), axis=1)))
-        return max(ph.raise_s, length / ph.carry_speed_mps)
+        return max(ph.raise_s, route.length() / ph.carry_speed_mps)
 
     def _carry_routes(self, start: np.ndarray, end: np.ndarray, ball: np.ndarray,
                       kick_side: str, support: str, forward_first: bool = True

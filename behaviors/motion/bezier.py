@@ -60,7 +60,12 @@ class CompositePath:
             raise ValueError("a composite path needs at least one curve")
         self.curves = curves
         lengths = np.array([max(c.length(), 1e-9) for c in curves])
+        self._length = float(lengths.sum())
         self._breaks = np.concatenate([[0.0], np.cumsum(lengths) / lengths.sum()])
+
+    def length(self) -> float:
+        """The path's length (m, or the unit of its points)."""
+        return self._length
 
     def __call__(self, t: float) -> np.ndarray:
         t = min(max(float(t), 0.0), 1.0)
