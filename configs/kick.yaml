@@ -79,7 +79,7 @@ phases:
   lean_s: 0.7           # shift the CoM over the support foot
   raise_s: 0.35         # lift the kicking foot to the curve start
   # ... taking longer where the carry's route is longer than this covers in raise_s (m/s,
-  # mean along the route): 8 to 12 cm for most kicks, 17 cm for the side kick from #1 (about
+  # mean along the route): 8 to 13 cm for most kicks, 17 cm for the side kick from #1 (about
   # 0.5 s), whose leg swing in 0.35 s pitched the torso 4.6 deg and turned the support sole
   # by up to 3.6 deg before the Kick phase. bench kick, #1 toward +90 / -90, seeds 0 and 1:
   # 121 / 49 and 90 / 60 mm spread against 181 / 56 and 133 / 250 with 0.35 s (trees 8927403,
