@@ -82,8 +82,8 @@ phases:
   # mean along the route): 8 to 13 cm for most kicks, 17 cm for the side kick from #1 (about
   # 0.5 s), whose leg swing in 0.35 s pitched the torso 4.6 deg and turned the support sole
   # by up to 3.6 deg before the Kick phase. bench kick, #1 toward +90 / -90, seeds 0 and 1:
-  # 121 / 49 and 90 / 60 mm spread against 181 / 56 and 133 / 250 with 0.35 s (trees 8927403,
-  # efbbef6). A 0.5 s Raise for every kick also widened #2 toward +90 (seed 0: 83 mm, 67).
+  # 121 / 49 and 91 / 60 mm spread against 181 / 56 and 133 / 250 with 0.35 s (trees 8927403,
+  # efbbef6); #2 toward +90, whose routes are 12 to 13 cm, 88 and 86 against 64 and 55.
   carry_speed_mps: 0.35
   raise_hold_s: 0.06    # ... and hold it there: the servos lag, and without the hold the Kick
                         # phase started with the foot 12 mm below the curve (bench path, cubic)
