@@ -231,10 +231,10 @@ class KickBody:
                 break
             com_error = (np.asarray(com_target) - com_xy if com_target is not None
                          else np.zeros(2))
-            anchor_miss = (0.0 if anchor_target is None else float(np.linalg.norm(
-                self._anchor_shift(getattr(legs, kick), pelvis, kick_ankle, anchor, anchor_target))))
             if (abs(residual) < YAW_TOLERANCE_RAD and np.linalg.norm(com_error) < COM_TOLERANCE_M
-                    and anchor_miss < ANCHOR_TOLERANCE_M):
+                    and (anchor_target is None or np.linalg.norm(self._anchor_shift(
+                        getattr(legs, kick), pelvis, kick_ankle, anchor, anchor_target))
+                         < ANCHOR_TOLERANCE_M)):
                 break
             if k == iterations - 1:
                 break  # the pelvis returned is the one the joints were solved with
