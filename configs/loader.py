@@ -73,6 +73,12 @@ def load(model: type[Model], path: str | Path) -> Model:
     return validate(model, load_yaml(path), _display(path))
 
 
+def dump(config: BaseModel, path: str | Path, header: str = "") -> None:
+    """Write a validated config to a YAML file that :func:`load` reads back to the same model,
+    keys in the schema's order, after `header` (comment lines, each ending in a newline)."""
+    Path(path).write_text(header + yaml.safe_dump(config.model_dump(mode="json"), sort_keys=False))
+
+
 def preset_path(folder: str, name: str) -> Path:
     """Path of preset `name` in `configs/<folder>/`, or of `name` itself if it is a YAML file."""
     candidate = Path(name)

@@ -23,7 +23,7 @@ from agent.agent import Agent
 from agent.keyframe_kick_decision import KeyframeKickOnce, preparation_summary
 from agent.kick_decision import KickOnce, reposition_summary
 from behaviors.kick.planner import wrap
-from configs import CONFIG_DIR, load, preset_path
+from configs import CONFIG_DIR, dump, load, preset_path
 from configs.bench_schema import KickBenchSpec, TrialSpec
 from configs.keyframe_schema import KeyframeKickSpec
 from configs.kick_schema import KickSpec
@@ -59,14 +59,12 @@ def kick_params_files() -> Iterator[Callable[..., str]]:
     """For trials with changed kick parameters: yields `write(spec) -> path`, which writes a
     KickSpec to a fresh YAML file; every file written is removed on leaving the block (so
     run the trials inside it)."""
-    import yaml
-
     with tempfile.TemporaryDirectory(prefix="kick_params_") as directory:
         names = itertools.count()
 
         def write(spec) -> str:
             path = Path(directory) / f"kick_params_{next(names)}.yaml"
-            path.write_text(yaml.safe_dump(spec.model_dump(mode="json"), sort_keys=False))
+            dump(spec, path)
             return str(path)
 
         yield write

@@ -128,6 +128,16 @@ def test_the_carry_speed_and_the_contact_prediction_tolerance_must_be_positive(t
         load(KickSpec, _write(tmp_path, text.replace(line, bad)))
 
 
+def test_a_dumped_config_loads_back_to_the_same_model_after_its_header(tmp_path):
+    from configs import dump
+
+    spec = load(KickSpec, CONFIG_DIR / "kick.yaml")
+    path = tmp_path / "kick.yaml"
+    dump(spec, path, "# written by a test\n")
+    assert path.read_text().startswith("# written by a test\ntable1:\n")
+    assert load(KickSpec, path) == spec
+
+
 def test_a_carried_foots_allowed_miss_must_stay_below_the_give_up_miss(tmp_path):
     text = (CONFIG_DIR / "kick.yaml").read_text()
     assert "  carry_miss_m: 0.015\n" in text

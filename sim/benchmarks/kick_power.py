@@ -13,9 +13,8 @@ from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
-import yaml
 
-from configs import CONFIG_DIR, load
+from configs import CONFIG_DIR, dump, load
 from configs.bench_schema import KickBenchSpec
 from configs.kick_schema import KickSpec, PowerPoint
 from sim.benchmarks.kick import BENCH_CONFIG, trial_seed
@@ -106,7 +105,7 @@ def calibrate(args, bench) -> dict:
     print("fitted power table:", table)
     if args.out:
         spec = base.model_copy(update={"power": table})
-        args.out.write_text(yaml.safe_dump(spec.model_dump(mode="json"), sort_keys=False))
+        dump(spec, args.out)
         print(f"wrote {args.out}")
     return {"sweep": [{"duration_s": d, "mean_distance_m": round(m, 3)} for d, m in sweep],
             "power_table": [p.model_dump() for p in table]}

@@ -3,8 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import yaml
-
+from configs import dump
 from configs.kick_schema import KickSpec
 from sim.optimize.objective import UNITS
 
@@ -23,7 +22,7 @@ def write_params(kick: KickSpec, path: Path, summary: dict) -> None:
               f"({UNITS[summary['objective']]}):\n"
               f"# hand-tuned {summary['initial_objective']:.4g}, optimised "
               f"{summary['best_objective']:.4g} (selected: {summary['best_source']}).\n")
-    path.write_text(header + yaml.safe_dump(kick.model_dump(mode="json"), sort_keys=False))
+    dump(kick, path, header)
 
 
 def plot_convergence(history: list[dict], baseline: float | None, objective: str,
