@@ -30,6 +30,8 @@ class TrialSpec(Strict):
                                                         "ball first")
     min_kick_distance_m: float = Field(ge=0)
     min_direction_distance_m: float = Field(gt=0)
+    exit_speed_after_s: float = Field(gt=0, description=(
+        "the ball's exit speed is its speed this long after its last touch of the robot"))
 
     def timeout_for(self, kicker: str) -> float:
         """The trial's time limit (s) for the kicker."""

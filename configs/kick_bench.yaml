@@ -35,7 +35,8 @@ sensitivity:
 # this certain and has been held this long, then kicks; the trial ends when the ball has been
 # slower than rest_speed_mps for rest_hold_s (or at timeout_s). A trial whose ball moved less
 # than min_kick_distance_m did not really kick; directions are measured beyond
-# min_direction_distance_m.
+# min_direction_distance_m. The ball's exit speed is read exit_speed_after_s after its last
+# touch of the robot: the foot pushes it for about 0.1 s, often in two touches.
 trial:
   settle_s: 0.6
   max_ball_sigma_m: 0.01
@@ -45,6 +46,7 @@ trial:
   keyframe_timeout_s: 40.0   # the keyframe kick first walks around the ball (up to 25 s)
   min_kick_distance_m: 0.3
   min_direction_distance_m: 0.05
+  exit_speed_after_s: 0.1
 
 # bench kick-power: requested distances (m), the calibration sweep's Kick durations (s), and
 # the accepted relative error.

@@ -46,6 +46,7 @@ trial:
   keyframe_timeout_s: 40.0   # the keyframe kick first walks around the ball (up to 25 s)
   min_kick_distance_m: 0.3
   min_direction_distance_m: 0.05
+  exit_speed_after_s: 0.1
 
 # bench kick-power: requested distances (m), the calibration sweep's Kick durations (s), and
 # the accepted relative error.

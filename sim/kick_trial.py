@@ -118,6 +118,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         recorder.close_up(ball_world)
     contact = world.watch_contact(world.ball_id, robot.id)
     rest_since, kicked_at, estimate_error = None, None, None
+    exit_speed, exit_after_touch = None, None  # read once per last touch (a later touch: again)
     trace_rows, soles = [], []
     rolling_started = not any(trial.ball_velocity_xy)
     while world.time_s < timeout_s:
@@ -136,6 +137,9 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
             estimate_error = _estimate_error(agent, robot, world)
         finished = decision.finished and agent.behaviors.current.done()
         speed = float(np.linalg.norm(world.ball_velocity()[:2]))
+        if (contact.last_time_s is not None and contact.last_time_s != exit_after_touch
+                and world.time_s - contact.last_time_s >= t.exit_speed_after_s - 1e-9):
+            exit_speed, exit_after_touch = speed, contact.last_time_s
         if finished and speed < t.rest_speed_mps:
             rest_since = rest_since if rest_since is not None else world.time_s
             if world.time_s - rest_since >= t.rest_hold_s and agent.behaviors.current.done():
@@ -155,6 +159,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     result["rest_time_s"] = (None if rest_since is None or kicked_at is None
                              else round(rest_since - kicked_at, 3))
     result["ball_estimate_error_m"] = estimate_error
+    result["ball_exit_speed_mps"] = None if exit_speed is None else round(exit_speed, 4)
     if trial.kicker == "omni":
         result.update(_support_slip(soles, kick.log))
     if trace:
@@ -254,7 +259,18 @@ def _omni_outcome(kick, decision: KickOnce) -> dict:
             "hip_yaw_pitch_held_cycles": kick.log.hip_yaw_pitch_held,
             "min_stability_margin_m": (round(min(m for _, m in kick.log.margins), 4)
                                        if kick.log.margins else None),
-            "reposition": reposition_summary(decision)}
+            "reposition": reposition_summary(decision),
+            "plan": None if plan is None else _plan_facts(plan)}
+
+
+def _plan_facts(plan) -> dict:
+    """What the planner chose beyond the foot and its face: Table 1's lengths and Kick
+    duration as planned (a curve shortened to fit, a phase slowed for the joints), where on
+    its face the foot strikes, the Raise's carry time, and the planner's notes."""
+    t1 = plan.table1
+    return {"a_m": round(t1.a, 4), "b_m": round(t1.b, 4), "kick_duration_s": round(t1.duration_s, 4),
+            "strike_shift_m": round(t1.strike_shift_m, 4), "raise_s": round(plan.raise_s, 4),
+            "contact_after_s": round(plan.contact_time_s(), 4), "notes": list(plan.notes)}
 
 
 def _keyframe_outcome(decision: KeyframeKickOnce) -> dict:

@@ -26,9 +26,12 @@ MARKING_HEIGHT = 0.001
 
 @dataclass
 class ContactWatch:
+    """When bodies a and b first and last touched (s, world time; None: not yet)."""
+
     body_a: int
     body_b: int
     first_time_s: float | None = None
+    last_time_s: float | None = None
 
 
 class SimWorld:
@@ -169,7 +172,8 @@ class SimWorld:
     # --- stepping -------------------------------------------------------------------------
 
     def watch_contact(self, body_a: int, body_b: int) -> "ContactWatch":
-        """Record the first physics step at which bodies a and b touch (ground truth)."""
+        """Record the first and the last physics step at which bodies a and b touch (ground
+        truth)."""
         watch = ContactWatch(body_a, body_b)
         self._watches.append(watch)
         return watch
@@ -184,9 +188,10 @@ class SimWorld:
             for robot in self.robots:
                 robot.sample_gyro()
             for watch in self._watches:
-                if watch.first_time_s is None and pb.getContactPoints(
-                        watch.body_a, watch.body_b, physicsClientId=self.client):
-                    watch.first_time_s = self.time_s + (k + 1) * dt
+                if pb.getContactPoints(watch.body_a, watch.body_b, physicsClientId=self.client):
+                    watch.last_time_s = self.time_s + (k + 1) * dt
+                    if watch.first_time_s is None:
+                        watch.first_time_s = watch.last_time_s
         self.time_s += self.sim.physics.cycle_s
 
     def close(self) -> None:

@@ -347,6 +347,11 @@ def test_a_forward_kick_in_the_simulator_from_noisy_perception():
     assert result["distance_m"] > 0.8
     assert result["contact_time_s"] < 1.5
     assert abs(result["support_slip_deg"]) < 3.0 and result["support_slip_mm"] < 10.0
+    # the ball left the foot at about the foot's cruise speed (0.45 m/s planned)
+    assert 0.35 < result["ball_exit_speed_mps"] < 0.6
+    plan = result["plan"]
+    assert plan["a_m"] > 0.0 and plan["kick_duration_s"] >= 0.3 and plan["raise_s"] >= 0.35
+    assert 0.0 < plan["contact_after_s"] < plan["kick_duration_s"]
 
 
 def test_the_support_slip_is_the_support_soles_move_from_the_lean_to_the_kicks_end():
@@ -1128,3 +1133,26 @@ def test_the_cruise_ramp_comes_with_the_cruise_law_and_only_with_it(tmp_path):
         path.write_text(yaml.safe_dump(data))
         with pytest.raises(ConfigError, match="cruise_ramp"):
             load(KickSpec, path)
+
+
+def test_a_bench_kick_cell_counts_kicks_and_gives_the_rest_points_and_exit_speeds_spread():
+    """cell_summary (sim/benchmarks/kick.py): a trial whose ball moved less than the minimum
+    is not kicked; the rest points' mean and spread (mm, per axis) and the exit speeds' mean
+    and spread (m/s) are over the kicked trials only, an unmeasured exit speed left out."""
+    from sim.benchmarks.kick import cell_summary
+
+    def trial(rest_x, exit_speed, walks=0):
+        return {"direction_deg": 0.0, "kicked": True, "distance_m": rest_x - 0.15,
+                "ball_start_m": [0.15, -0.05], "ball_rest_m": [rest_x, -0.05],
+                "contact_time_s": 1.3, "fell": False, "reason": None, "foot": "right",
+                "reposition": {"walks": walks, "walk_m": 0.05 * walks},
+                "support_slip_deg": 0.5, "ball_exit_speed_mps": exit_speed}
+
+    results = [trial(1.15, 0.44), trial(1.25, 0.46, walks=1), trial(1.20, None),
+               trial(0.20, 0.05)]  # the last moved 5 cm: not a kick
+    row = cell_summary(results, min_distance=0.3)
+    assert row["trials"] == 4 and row["kicked_trials"] == 3 and row["walked_trials"] == 1
+    assert row["mean_mm"] == pytest.approx([1050.0, 0.0])
+    assert row["std_mm"][0] == pytest.approx(1000.0 * np.std([1.0, 1.1, 1.05]), abs=0.1)
+    assert row["exit_speed_mps"] == pytest.approx([0.45, 0.01])
+    assert row["mean_distance_m"] == pytest.approx(1.05)

@@ -100,6 +100,27 @@ def test_rolling_ball_slows_down_and_stops(world):
     assert world.ball_position()[2] == pytest.approx(0.042, abs=1e-3)
 
 
+def test_a_contact_watch_records_the_first_and_the_last_touch(world):
+    """The watch's times are those of the physics steps at which the two bodies touched: the
+    first stays, the last follows the touching until they part."""
+    import pybullet as pb
+
+    watch = world.watch_contact(world.ball_id, world.ground_id)
+    assert watch.first_time_s is None and watch.last_time_s is None
+    world.place_ball((0.0, 0.0))  # resting on the ground
+    for _ in range(3):
+        world.step_cycle()
+    dt = world.sim.physics.time_step_s
+    assert watch.first_time_s == pytest.approx(dt)
+    assert watch.last_time_s == pytest.approx(world.time_s)
+    touching_until = world.time_s
+    pb.resetBasePositionAndOrientation(world.ball_id, [0.0, 0.0, 1.0], [0, 0, 0, 1],
+                                       physicsClientId=world.client)  # lifted off the ground
+    world.step_cycle()
+    assert watch.first_time_s == pytest.approx(dt)
+    assert watch.last_time_s == pytest.approx(touching_until)
+
+
 def _ball_speed_after_a_push(world, gap_m: float, foot_speed: float = 1.0) -> float:
     """The ball's top speed after a 0.3 kg box driven at foot_speed (m/s) meets it, the box
     starting gap_m behind the ball's surface (a kicking foot, without the robot)."""

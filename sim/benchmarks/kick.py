@@ -97,6 +97,9 @@ def cell_summary(results: list[dict], min_distance: float) -> dict:
             "mean_walk_m": round(float(np.mean([r.get("reposition", {}).get("walk_m", 0.0)
                                                 for r in kicked])), 3),
         })
+    exits = [r["ball_exit_speed_mps"] for r in kicked if r.get("ball_exit_speed_mps") is not None]
+    if exits:  # how fast the ball left the foot: the kick's share of the rest points' spread
+        row["exit_speed_mps"] = [round(float(np.mean(exits)), 3), round(float(np.std(exits)), 3)]
     turns = [abs(r["support_slip_deg"]) for r in kicked if r.get("support_slip_deg") is not None]
     if turns:  # the support sole's turn on the ground, Lean to the Kick's end (sim/kick_trial.py)
         row["max_support_slip_deg"] = round(float(max(turns)), 2)
@@ -156,6 +159,8 @@ def print_table(cells: dict) -> None:
                 mine = (f"{c['mean_mm']} +- {c['std_mm']}, {c['resulting_direction_deg']:.2f} deg "
                         f"(error {c['error_deg']:+.2f}), {c['kicked_trials']}/{c['trials']} kicked "
                         f"({', '.join(f'{n} {foot}' for foot, n in c['feet'].items())}"
+                        + (f"; ball left at {c['exit_speed_mps'][0]:.2f} +- "
+                           f"{c['exit_speed_mps'][1]:.3f} m/s" if "exit_speed_mps" in c else "")
                         + (f"; {c['walked_trials']} after a walk of {c['mean_walk_m']:.2f} m, "
                            f"contact {c['mean_contact_time_s']:.1f} s" if c["walked_trials"] else "")
                         + ")")
