@@ -48,6 +48,15 @@ ball:
   # ball rolls as far as the rigid one did (0.0003): 1.28/2.28/2.94 m from 0.5/1.0/1.5 m/s.
   contact_stiffness_npm: 300.0
   contact_damping_ratio: 0.2
+  # A known flaw, not fixed: above about 0.29 m/s the ball moves more than Bullet's contact
+  # breaking threshold per 5 ms step (for this ball 0.0727 m x 0.02 = 1.45 mm), so each step's
+  # ground contact is added to the manifold instead of replacing the last one. Three or four
+  # points then carry the ball 0.3 mm higher, it slows about half as fast, and where that ends
+  # depends on the manifold's history: two forward kicks that left the foot at 0.449 and 0.452
+  # m/s went 1.090 and 1.156 m. PyBullet's global contactBreakingThreshold 0.2 (one point, a
+  # smooth roll; rolling_friction 0.00022 and linear_damping 0.08 roll as far as these) was
+  # not kept: noise-free kicks from starts 2.5 mm apart then spread more (std 39 against 29
+  # mm), and the robots' contacts share the threshold (docs/measurements.md, 20th session).
 
 sensors:
   enabled: true              # false switches every noise source off, for debugging
