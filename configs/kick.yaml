@@ -59,9 +59,14 @@ table1_by_direction:
   # cruise time law, seed 0, #1 toward +90 and -90 and #2 toward -90: 0.22 s spread 189 / 99
   # / 46 mm against 275 / 158 / 58 at 0.18 s, but went 0.78 / 0.86 / 0.87 m against 1.00 /
   # 1.06 / 1.02, which would take the mean distance of bench kick below 1.0 m). Asked a distance, it is scaled by the power
-  # table's duration over table1's 0.34 s (0.32 s until the cruise law): 0.165 s for 1.2 m,
-  # 0.095 s beyond 1.53 m.
-  - {inward_deg: 90, a: 0.03, b: 0.04, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.18, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: -0.05}
+  # table's duration over table1's 0.34 s (0.32 s until the cruise law): 0.19 s for 1.2 m,
+  # 0.11 s beyond 1.53 m.
+  # The follow-through b: 5 cm, as forward (4 cm until the 20th session, 0.18 s; the phase
+  # lengthened with it at the same speed). The foot pushes the ball for about 0.1 s after the
+  # first touch; with 4 cm the push ended sooner, the ball left at 0.39 to 0.47 m/s and the
+  # side kicks from #1 to #3 spread 45 to 219 mm (rest point, bench kick seed 0, 10 kicks
+  # each), with 5 cm 38 to 65 mm, and they go about as far as the forward kick (1.1 to 1.2 m).
+  - {inward_deg: 90, a: 0.03, b: 0.05, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.206, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: -0.05}
 
 curve: cubic            # linear | quadratic | cubic (quadratic uses hP0, hP1 and hP3)
 # How the curve parameter runs in time during the Kick phase: linear | smoothstep |
@@ -153,8 +158,12 @@ planning:
   # after a walk: 1.1 to 1.8 m, within 3.9 deg). The ball spots switch faces between 52.5 and
   # 55 deg likewise (reposition). The outer side is not restricted (not measured).
   side_face_min_deg: 50.0
-  # Where the curve does not fit the leg's workspace, it is shortened: a and b (and the Kick
-  # phase's duration, so that the foot keeps its speed) are scaled by these factors in turn.
+  # Where the curve does not fit the leg's workspace, it is shortened: its run-up a is scaled
+  # by these factors in turn, the Kick phase's duration with the curve's length (the foot
+  # keeps its speed), the follow-through b kept; only where no scale fits so, b is scaled too
+  # (down to min_follow_through_m). The foot pushes the ball for about 0.1 s after the first
+  # touch: with b scaled at once, the shortened kicks toward +-45 deg left the foot 10%
+  # slower, and those cells spread 36 to 69 mm (per axis) against 24 to 42 (bench kick seed 0).
   run_scales: [1.0, 0.75, 0.5, 0.35, 0.25]
   min_kick_duration_s: 0.1   # a shortened Kick phase lasts at least this long
   min_follow_through_m: 0.035  # b is not shortened below this (past the ball's near surface)

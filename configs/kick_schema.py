@@ -121,7 +121,8 @@ class PlanningSpec(Strict):
         "(deg) from the kicking foot's forward axis"))
     run_scales: list[Annotated[float, Field(gt=0, le=1)]] = Field(min_length=1)
     min_kick_duration_s: float = Field(gt=0)
-    min_follow_through_m: float = Field(ge=0, description="b is not shortened below this")
+    min_follow_through_m: float = Field(ge=0, description=(
+        "b is not shortened below this, where it is shortened at all"))
     other_strike_shifts_m: list[float] = Field(
         default_factory=list, description="striking points tried after Table 1's strike_shift_m")
     path_check_points: int = Field(ge=2)

@@ -458,7 +458,13 @@ def test_ankle_strategy_turns_the_support_ankle_against_the_torso_tilt(spec, bod
 def test_a_shortened_curve_keeps_its_follow_through_and_foot_speed(lean, spec):
     planner = lean[0]
     t1 = spec.table1
-    short = planner._shortened(t1, 0.25)
+    kept = planner._shortened(t1, 0.25)
+    assert kept.a == pytest.approx(0.25 * t1.a)
+    assert kept.b == t1.b  # the follow-through is kept: the foot pushes the ball through it
+    assert (kept.a + kept.b) / kept.duration_s == pytest.approx((t1.a + t1.b) / t1.duration_s)
+    assert list(planner._curve_lengths())[:len(spec.planning.run_scales)] == [
+        (scale, True) for scale in spec.planning.run_scales]  # kept first, at every scale
+    short = planner._shortened(t1, 0.25, follow_through=False)
     assert short.a == pytest.approx(0.25 * t1.a)
     assert short.b == pytest.approx(max(0.25 * t1.b, min(t1.b, spec.planning.min_follow_through_m)))
     speed = (t1.a + t1.b) / t1.duration_s
@@ -730,8 +736,10 @@ def test_the_sole_swing_lets_the_foot_strike_faster_within_the_joint_speed_limit
     speeds = {}
     for swing in (0.0, 30.0):
         t1 = table1_for(spec, 0.0).model_copy(update={"duration_s": 0.1, "sole_swing_deg": swing})
+        # (0.14 m ahead: from 0.15 m the flat kick's curve is shortened to 35 %, its run-up
+        # too short to reach the phase's speed, since shortening keeps the follow-through)
         plan = planner.plan("left", posture.pelvis, home, posture.joints,
-                            np.array([0.15, -0.06, BALL_RADIUS]), 0.0, t1)
+                            np.array([0.14, -0.06, BALL_RADIUS]), 0.0, t1)
         assert not isinstance(plan, Refusal), plan.reason
         speeds[swing] = _contact_speed(plan)
     assert speeds[30.0] > 1.25 * speeds[0.0], speeds

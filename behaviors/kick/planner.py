@@ -292,8 +292,8 @@ class KickPlanner:
         # A plan whose foot passes the ball with only foot_clearance_m is kept while the other
         # faces, striking points and lengths are tried for ball_margin_m.
         near_ball: KickPlan | None = None
-        for scale in self.spec.planning.run_scales:
-            scaled = self._shortened(table1, scale)
+        for scale, follow_through in self._curve_lengths():
+            scaled = self._shortened(table1, scale, follow_through)
             for fo in candidates:
                 for shift in shifts:
                     shifted = scaled.model_copy(update={"strike_shift_m": shift})
@@ -310,7 +310,7 @@ class KickPlanner:
                         if plan.raise_ball_margin_m >= self.spec.planning.ball_margin_m:
                             return plan
                         near_ball = near_ball or plan
-                    if scale == self.spec.planning.run_scales[0] and shift == shifts[0]:
+                    if scale == self.spec.planning.run_scales[0] and follow_through and shift == shifts[0]:
                         reasons.append(f"footOrientation {math.degrees(fo):.0f} deg: {problem}")
         if near_ball is not None:
             near_ball.notes.append(f"the foot passes the ball with {near_ball.raise_ball_margin_m * 1000:.0f} mm "
@@ -335,13 +335,25 @@ class KickPlanner:
             return list(candidates)
         return [fo for fo in candidates if not math.isclose(wrap(fo), inner, abs_tol=1e-6)]
 
-    def _shortened(self, table1: Table1, scale: float) -> Table1:
-        """Table 1 with the curve scaled by `scale` and the Kick phase's duration with it (down
-        to the minimum duration), so that the foot keeps its speed as long as it can."""
+    def _curve_lengths(self) -> Iterator[tuple[float, bool]]:
+        """(run scale, whether the follow-through is kept) in the order the planner tries
+        them: every scale of the run-up with the whole follow-through first, then the shorter
+        scales with the follow-through shortened too (the reach the plan had before)."""
+        scales = self.spec.planning.run_scales
+        yield from ((scale, True) for scale in scales)
+        yield from ((scale, False) for scale in scales if scale < 1.0)
+
+    def _shortened(self, table1: Table1, scale: float, follow_through: bool = True) -> Table1:
+        """Table 1 with the run-up `a` scaled by `scale`, and the follow-through `b` kept
+        (`follow_through`) or scaled too (down to `min_follow_through_m`); the Kick phase's
+        duration goes with the curve's length (down to the minimum duration), so that the foot
+        keeps its speed as long as it can. The foot pushes the ball for about 0.1 s after the
+        first touch, and a curve that ends sooner lets it go slower: with `b` scaled, the kicks
+        toward +-45 deg that needed a shortened curve left the foot at 0.37 to 0.41 m/s
+        against 0.42 to 0.45 with the whole curve (bench kick seed 0, #1 to #3)."""
         shortest = min(table1.duration_s, self.spec.planning.min_kick_duration_s)
-        # The follow-through keeps a minimum: the servos lag the plan by a centimetre or two at
-        # kick speed, and a curve ending just past the ball's surface may never reach it.
-        b = max(table1.b * scale, min(table1.b, self.spec.planning.min_follow_through_m))
+        b = table1.b if follow_through else max(
+            table1.b * scale, min(table1.b, self.spec.planning.min_follow_through_m))
         length = (table1.a * scale + b) / (table1.a + table1.b)
         return table1.model_copy(update={"a": table1.a * scale, "b": b,
                                          "duration_s": max(table1.duration_s * length, shortest)})
