@@ -70,6 +70,25 @@ def kick_params_files() -> Iterator[Callable[..., str]]:
         yield write
 
 
+@dataclass
+class ExitSpeed:
+    """The ball's exit speed (m/s): its speed `after_s` after its last touch of the robot, read
+    once per cycle (so 0 to 15 ms later than that on a 5 ms physics step), read again after any
+    later touch and None until then."""
+
+    after_s: float
+    mps: float | None = None
+    _read_for_touch_s: float | None = None
+
+    def update(self, now_s: float, last_touch_s: float | None, speed_mps: float) -> None:
+        if last_touch_s is None or last_touch_s == self._read_for_touch_s:
+            return
+        if now_s - last_touch_s >= self.after_s - 1e-9:  # the clock sums 20 ms steps
+            self.mps, self._read_for_touch_s = speed_mps, last_touch_s
+        else:
+            self.mps = None  # touched again since the last read: that read no longer stands
+
+
 def trial_settings(trial: KickTrial) -> TrialSpec:
     """The `trial` section (settle, rest and timeout settings) of the trial's bench config."""
     return load(KickBenchSpec, trial.bench_config or BENCH_CONFIG).trial
@@ -118,7 +137,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         recorder.close_up(ball_world)
     contact = world.watch_contact(world.ball_id, robot.id)
     rest_since, kicked_at, estimate_error = None, None, None
-    exit_speed, exit_after_touch = None, None  # read once per last touch (a later touch: again)
+    exit_speed = ExitSpeed(t.exit_speed_after_s)
     trace_rows, soles = [], []
     rolling_started = not any(trial.ball_velocity_xy)
     while world.time_s < timeout_s:
@@ -137,9 +156,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
             estimate_error = _estimate_error(agent, robot, world)
         finished = decision.finished and agent.behaviors.current.done()
         speed = float(np.linalg.norm(world.ball_velocity()[:2]))
-        if (contact.last_time_s is not None and contact.last_time_s != exit_after_touch
-                and world.time_s - contact.last_time_s >= t.exit_speed_after_s - 1e-9):
-            exit_speed, exit_after_touch = speed, contact.last_time_s
+        exit_speed.update(world.time_s, contact.last_time_s, speed)
         if finished and speed < t.rest_speed_mps:
             rest_since = rest_since if rest_since is not None else world.time_s
             if world.time_s - rest_since >= t.rest_hold_s and agent.behaviors.current.done():
@@ -159,7 +176,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     result["rest_time_s"] = (None if rest_since is None or kicked_at is None
                              else round(rest_since - kicked_at, 3))
     result["ball_estimate_error_m"] = estimate_error
-    result["ball_exit_speed_mps"] = None if exit_speed is None else round(exit_speed, 4)
+    result["ball_exit_speed_mps"] = None if exit_speed.mps is None else round(exit_speed.mps, 4)
     if trial.kicker == "omni":
         result.update(_support_slip(soles, kick.log))
     if trace:

@@ -462,8 +462,9 @@ def test_a_shortened_curve_keeps_its_follow_through_and_foot_speed(lean, spec):
     assert kept.a == pytest.approx(0.25 * t1.a)
     assert kept.b == t1.b  # the follow-through is kept: the foot pushes the ball through it
     assert (kept.a + kept.b) / kept.duration_s == pytest.approx((t1.a + t1.b) / t1.duration_s)
-    assert list(planner._curve_lengths())[:len(spec.planning.run_scales)] == [
-        (scale, True) for scale in spec.planning.run_scales]  # kept first, at every scale
+    scales = spec.planning.run_scales
+    assert planner._curve_lengths(t1) == [(scale, True) for scale in scales] + [
+        (scale, False) for scale in scales if scale < 1.0]  # kept first, at every scale
     short = planner._shortened(t1, 0.25, follow_through=False)
     assert short.a == pytest.approx(0.25 * t1.a)
     assert short.b == pytest.approx(max(0.25 * t1.b, min(t1.b, spec.planning.min_follow_through_m)))
@@ -1164,3 +1165,48 @@ def test_a_bench_kick_cell_counts_kicks_and_gives_the_rest_points_and_exit_speed
     assert row["std_mm"][0] == pytest.approx(1000.0 * np.std([1.0, 1.1, 1.05]), abs=0.1)
     assert row["exit_speed_mps"] == pytest.approx([0.45, 0.01])
     assert row["mean_distance_m"] == pytest.approx(1.05)
+
+
+def test_where_the_shortest_kick_phase_binds_the_faster_curve_lengths_go_first(lean, spec):
+    """With the Kick phase at min_kick_duration_s, a shorter curve is a slower foot: the
+    lengths are tried longest first there, and a length that repeats a curve is dropped."""
+    planner = lean[0]
+    fast = spec.table1.model_copy(update={"duration_s": spec.planning.min_kick_duration_s})
+    lengths = planner._curve_lengths(fast)
+    curves = [planner._shortened(fast, scale, kept) for scale, kept in lengths]
+    totals = [t1.a + t1.b for t1 in curves]
+    assert totals == sorted(totals, reverse=True)
+    assert len({(round(t1.a, 9), round(t1.b, 9)) for t1 in curves}) == len(curves)
+    short_b = spec.table1.model_copy(update={"b": spec.planning.min_follow_through_m / 2})
+    assert all(kept for _, kept in planner._curve_lengths(short_b))  # b already that short
+
+
+def test_the_exit_speed_is_read_after_the_last_touch_and_again_after_a_later_one():
+    from sim.kick_trial import ExitSpeed
+
+    exit_speed = ExitSpeed(after_s=0.1)
+    exit_speed.update(1.00, None, 0.0)  # not touched yet
+    assert exit_speed.mps is None
+    exit_speed.update(1.05, 1.00, 0.6)  # 50 ms after the touch: too soon
+    assert exit_speed.mps is None
+    exit_speed.update(1.10, 1.00, 0.45)  # 0.1 s after it (the clock's sums: within 1e-9)
+    assert exit_speed.mps == 0.45
+    exit_speed.update(1.20, 1.00, 0.40)  # the same touch: not read again
+    assert exit_speed.mps == 0.45
+    exit_speed.update(1.30, 1.25, 0.5)  # touched again at 1.25: the old read is void
+    assert exit_speed.mps is None
+    exit_speed.update(1.35 + 1e-12, 1.25, 0.48)
+    assert exit_speed.mps == 0.48
+
+
+def test_where_no_run_up_fits_with_the_whole_follow_through_it_is_shortened_too(lean, spec):
+    """A cross kick toward +60 deg, the ball 16 cm ahead of the kicking foot and 6 cm toward
+    the support foot, has no feasible curve with its 5 cm follow-through at any run-up: it is
+    planned with the follow-through shortened too (the reach kicks had before it was kept)."""
+    planner, posture, home = lean
+    ball = np.array([home[0, 3] + 0.16, home[1, 3] + 0.06, BALL_RADIUS])
+    t1 = table1_for(spec, 60.0)
+    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(60.0), t1)
+    assert not isinstance(plan, Refusal), plan
+    assert plan.table1.b < t1.b and plan.table1.a < t1.a
+    assert any("follow-through" in note and "kept" not in note for note in plan.notes)

@@ -286,27 +286,32 @@ class KickPlanner:
         shifts = [table1.strike_shift_m] + [
             a for a in self.spec.planning.other_strike_shifts_m if a != table1.strike_shift_m]
         reasons = []
-        # The contact pose does not depend on the curve's length: a face and striking point
-        # that cannot meet the ball there are dropped at once, not checked at every scale.
-        contact_problems: dict[tuple[float, float], str | None] = {}
+        # The contact pose depends on the face, the striking point and where along the curve's
+        # heights the contact falls (a / (a + b)), not on the curve's length otherwise: a pose
+        # that cannot meet the ball is dropped at once, not checked at every such length.
+        contact_problems: dict[tuple[float, float, float], str | None] = {}
         # A plan whose foot passes the ball with only foot_clearance_m is kept while the other
         # faces, striking points and lengths are tried for ball_margin_m.
         near_ball: KickPlan | None = None
-        for scale, follow_through in self._curve_lengths():
+        for scale, follow_through in self._curve_lengths(table1):
             scaled = self._shortened(table1, scale, follow_through)
             for fo in candidates:
                 for shift in shifts:
                     shifted = scaled.model_copy(update={"strike_shift_m": shift})
                     plan = self._plan_with(support, kick_sole, ball, direction, shifted, fo,
                                            start_yaw, com_target)
-                    if (fo, shift) not in contact_problems:
-                        contact_problems[fo, shift] = self._check_contact(plan, pelvis, joints)
-                    problem = contact_problems[fo, shift] or self._check_and_route(plan, pelvis, joints)
+                    key = (fo, shift, round(plan.contact_fraction, 9))
+                    if key not in contact_problems:
+                        contact_problems[key] = self._check_contact(plan, pelvis, joints)
+                    problem = contact_problems[key] or self._check_and_route(plan, pelvis, joints)
                     if problem is None:
                         problem = self._fit_to_joint_speeds(plan, joints)
                     if problem is None:
                         if scale != 1.0:
-                            plan.notes.append(f"curve shortened to {scale:.0%} to fit the workspace")
+                            kept = ("follow-through kept" if follow_through else
+                                    f"follow-through {scaled.b * 1000:.0f} mm")
+                            plan.notes.append(f"curve shortened to {scale:.0%} to fit the "
+                                              f"workspace ({kept})")
                         if plan.raise_ball_margin_m >= self.spec.planning.ball_margin_m:
                             return plan
                         near_ball = near_ball or plan
@@ -335,13 +340,26 @@ class KickPlanner:
             return list(candidates)
         return [fo for fo in candidates if not math.isclose(wrap(fo), inner, abs_tol=1e-6)]
 
-    def _curve_lengths(self) -> Iterator[tuple[float, bool]]:
+    def _curve_lengths(self, table1: Table1) -> list[tuple[float, bool]]:
         """(run scale, whether the follow-through is kept) in the order the planner tries
         them: every scale of the run-up with the whole follow-through first, then the shorter
-        scales with the follow-through shortened too (the reach the plan had before)."""
+        scales with the follow-through shortened too (the reach the plan had before); lengths
+        that give the same curve are tried once. Where `min_kick_duration_s` stops a shorter
+        curve's phase from getting shorter, its foot goes slower: the faster lengths go first
+        (a 0.1 s kick with a 25 % run-up and the whole follow-through met the ball at 0.82
+        m/s, with 75 % and the follow-through shortened at 1.15)."""
         scales = self.spec.planning.run_scales
-        yield from ((scale, True) for scale in scales)
-        yield from ((scale, False) for scale in scales if scale < 1.0)
+        order = [(scale, True) for scale in scales] + [(scale, False) for scale in scales
+                                                       if scale < 1.0]
+        seen, lengths = set(), []
+        for scale, kept in order:
+            t1 = self._shortened(table1, scale, kept)
+            if (round(t1.a, 9), round(t1.b, 9)) not in seen:
+                seen.add((round(t1.a, 9), round(t1.b, 9)))
+                lengths.append((scale, kept, (t1.a + t1.b) / t1.duration_s))
+        # a stable sort: where no phase is held at the shortest, every length keeps the speed
+        lengths.sort(key=lambda length: -round(length[2], 6))
+        return [(scale, kept) for scale, kept, _ in lengths]
 
     def _shortened(self, table1: Table1, scale: float, follow_through: bool = True) -> Table1:
         """Table 1 with the run-up `a` scaled by `scale`, and the follow-through `b` kept
@@ -538,7 +556,7 @@ class KickPlanner:
                        ) -> str | None:
         """What is wrong with the kicking sole's pose at contact (the striking face on the
         ball), solved from the pelvis given, or None: a quick test that no run scale can pass
-        when it fails (the contact pose is the same at every scale)."""
+        when it fails (the contact pose is the same at every scale with the same a / (a + b))."""
         contact = plan.sole_on_kick_curve(plan.contact_fraction)
         problem, _, _ = self._check_poses(plan, [contact], pelvis, joints, on_kick_curve=False,
                                           max_tilts_deg=np.array([self.spec.planning.max_sole_tilt_deg]),
