@@ -63,8 +63,10 @@ table1_by_direction:
   # 0.11 s beyond 1.53 m.
   # The follow-through b: 5 cm, as forward (4 cm until the 20th session, 0.18 s; the phase
   # lengthened with it at the same speed). The foot pushes the ball for about 0.1 s after the
-  # first touch, and with 4 cm the push ended sooner: bench kick seed 0, the six side cells
-  # spread 30 to 59 mm (per axis) against 51 to 111, and go about as far as the forward kick.
+  # first touch, and with 4 cm the push ended sooner: with the follow-through kept when
+  # shortened (planning.run_scales), the six side cells spread 38 to 170 mm per axis with 4 cm
+  # and 30 to 59 with 5 cm (10 kicks a cell, bench kick's seed-0 jobs), and now go about as
+  # far as the forward kick.
   - {inward_deg: 90, a: 0.03, b: 0.05, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.206, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: -0.05}
 
 curve: cubic            # linear | quadratic | cubic (quadratic uses hP0, hP1 and hP3)
@@ -161,8 +163,9 @@ planning:
   # by these factors in turn, the Kick phase's duration with the curve's length (the foot
   # keeps its speed), the follow-through b kept; only where no scale fits so, b is scaled too
   # (down to min_follow_through_m). The foot pushes the ball for about 0.1 s after the first
-  # touch: with b scaled at once, the shortened kicks toward +-45 deg left the foot up to 10%
-  # slower, and those cells spread 37 to 69 mm (per axis) against 25 to 43 (bench kick seed 0).
+  # touch: with b scaled at once, the balls of the shortened kicks toward +-45 deg left about
+  # 8% slower on average, and those cells spread 37 to 69 mm (per axis) against 25 to 43
+  # (bench kick seed 0).
   run_scales: [1.0, 0.75, 0.5, 0.35, 0.25]
   min_kick_duration_s: 0.1   # a shortened Kick phase lasts at least this long
   min_follow_through_m: 0.035  # b is not shortened below this (past the ball's near surface)

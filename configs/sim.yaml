@@ -55,8 +55,9 @@ ball:
   # depends on the manifold's history: two forward kicks that left the foot at 0.449 and 0.452
   # m/s went 1.090 and 1.156 m. PyBullet's global contactBreakingThreshold 0.2 (one point, a
   # smooth roll; rolling_friction 0.00022 and linear_damping 0.08 roll as far as these) was
-  # not kept: noise-free kicks from starts 2.5 mm apart then spread more (std 39 against 29
-  # mm), and the robots' contacts share the threshold (docs/measurements.md, 20th session).
+  # not kept: noise-free kicks from starts 2.5 mm apart then spread more (std 39 / 36 against
+  # 29 / 27 mm, starts along x / y), and the robots' contacts share the threshold
+  # (docs/measurements.md, 20th session).
 
 sensors:
   enabled: true              # false switches every noise source off, for debugging

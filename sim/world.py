@@ -26,7 +26,9 @@ MARKING_HEIGHT = 0.001
 
 @dataclass
 class ContactWatch:
-    """When bodies a and b first and last touched (s, world time; None: not yet)."""
+    """When bodies a and b touched (s, world time; None: not yet): `first_time_s` the first
+    touch since the watch was armed (the referee re-arms it by setting None, sim/simulation.py),
+    `last_time_s` the latest touch."""
 
     body_a: int
     body_b: int

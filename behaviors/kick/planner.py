@@ -366,9 +366,9 @@ class KickPlanner:
         (`follow_through`) or scaled too (down to `min_follow_through_m`); the Kick phase's
         duration goes with the curve's length (down to the minimum duration), so that the foot
         keeps its speed as long as it can. The foot pushes the ball for about 0.1 s after the
-        first touch, and a curve that ends sooner lets it go slower: with `b` scaled, the kicks
-        toward +-45 deg that needed a shortened curve left the foot at 0.37 to 0.42 m/s
-        against 0.42 to 0.45 with the whole curve (bench kick seed 0, #1 to #3)."""
+        first touch, and a curve that ends sooner lets it go slower: with `b` scaled, the balls
+        of the kicks toward +-45 deg that needed a shortened curve left at 0.37 to 0.42 m/s
+        (mean 0.40) against 0.41 to 0.45 (0.43) with the whole curve (bench kick seed 0)."""
         shortest = min(table1.duration_s, self.spec.planning.min_kick_duration_s)
         b = table1.b if follow_through else max(
             table1.b * scale, min(table1.b, self.spec.planning.min_follow_through_m))
