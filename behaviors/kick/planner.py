@@ -346,8 +346,8 @@ class KickPlanner:
         scales with the follow-through shortened too (the reach the plan had before); lengths
         that give the same curve are tried once. Where `min_kick_duration_s` stops a shorter
         curve's phase from getting shorter, its foot goes slower: the faster lengths go first
-        (a 0.1 s kick with a 25 % run-up and the whole follow-through met the ball at 0.82
-        m/s, with 75 % and the follow-through shortened at 1.15)."""
+        (a 0.1 s kick with a 25 % run-up and the whole follow-through was planned to meet the
+        ball at 0.82 m/s, with 75 % and the follow-through shortened at 1.15)."""
         scales = self.spec.planning.run_scales
         order = [(scale, True) for scale in scales] + [(scale, False) for scale in scales
                                                        if scale < 1.0]
@@ -370,6 +370,8 @@ class KickPlanner:
         of the kicks toward +-45 deg that needed a shortened curve left at 0.37 to 0.42 m/s
         (mean 0.40) against 0.41 to 0.45 (0.43) with the whole curve (bench kick seed 0)."""
         shortest = min(table1.duration_s, self.spec.planning.min_kick_duration_s)
+        # Shortened, b keeps a minimum: the servos lag the plan by a centimetre or two at kick
+        # speed, and a curve ending just past the ball's surface may never reach it.
         b = table1.b if follow_through else max(
             table1.b * scale, min(table1.b, self.spec.planning.min_follow_through_m))
         length = (table1.a * scale + b) / (table1.a + table1.b)
