@@ -463,7 +463,8 @@ def test_a_shortened_curve_keeps_its_follow_through_and_foot_speed(lean, spec):
     assert kept.b == t1.b  # the follow-through is kept: the foot pushes the ball through it
     assert (kept.a + kept.b) / kept.duration_s == pytest.approx((t1.a + t1.b) / t1.duration_s)
     scales = spec.planning.run_scales
-    assert planner._curve_lengths(t1) == [(scale, True) for scale in scales] + [
+    assert [(scale, kept) for scale, kept, _ in planner._curve_lengths(t1)] == [
+        (scale, True) for scale in scales] + [
         (scale, False) for scale in scales if scale < 1.0]  # kept first, at every scale
     short = planner._shortened(t1, 0.25, follow_through=False)
     assert short.a == pytest.approx(0.25 * t1.a)
@@ -1173,12 +1174,13 @@ def test_where_the_shortest_kick_phase_binds_the_faster_curve_lengths_go_first(l
     planner = lean[0]
     fast = spec.table1.model_copy(update={"duration_s": spec.planning.min_kick_duration_s})
     lengths = planner._curve_lengths(fast)
-    curves = [planner._shortened(fast, scale, kept) for scale, kept in lengths]
+    curves = [planner._shortened(fast, scale, kept) for scale, kept, _ in lengths]
+    assert all(t1 == shortened for t1, (_, _, shortened) in zip(curves, lengths))
     totals = [t1.a + t1.b for t1 in curves]
     assert totals == sorted(totals, reverse=True)
     assert len({(round(t1.a, 9), round(t1.b, 9)) for t1 in curves}) == len(curves)
     short_b = spec.table1.model_copy(update={"b": spec.planning.min_follow_through_m / 2})
-    assert all(kept for _, kept in planner._curve_lengths(short_b))  # b already that short
+    assert all(kept for _, kept, _ in planner._curve_lengths(short_b))  # b already that short
 
 
 def test_the_exit_speed_is_read_after_the_last_touch_and_again_after_a_later_one():

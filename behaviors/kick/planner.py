@@ -293,8 +293,7 @@ class KickPlanner:
         # A plan whose foot passes the ball with only foot_clearance_m is kept while the other
         # faces, striking points and lengths are tried for ball_margin_m.
         near_ball: KickPlan | None = None
-        for scale, follow_through in self._curve_lengths(table1):
-            scaled = self._shortened(table1, scale, follow_through)
+        for scale, follow_through, scaled in self._curve_lengths(table1):
             for fo in candidates:
                 for shift in shifts:
                     shifted = scaled.model_copy(update={"strike_shift_m": shift})
@@ -340,9 +339,9 @@ class KickPlanner:
             return list(candidates)
         return [fo for fo in candidates if not math.isclose(wrap(fo), inner, abs_tol=1e-6)]
 
-    def _curve_lengths(self, table1: Table1) -> list[tuple[float, bool]]:
-        """(run scale, whether the follow-through is kept) in the order the planner tries
-        them: every scale of the run-up with the whole follow-through first, then the shorter
+    def _curve_lengths(self, table1: Table1) -> list[tuple[float, bool, Table1]]:
+        """(run scale, whether the follow-through is kept, Table 1 shortened so) in the order
+        the planner tries them: every scale of the run-up with the whole follow-through first, then the shorter
         scales with the follow-through shortened too (the reach the plan had before); lengths
         that give the same curve are tried once. Where `min_kick_duration_s` stops a shorter
         curve's phase from getting shorter, its foot goes slower: the faster lengths go first
@@ -356,10 +355,10 @@ class KickPlanner:
             t1 = self._shortened(table1, scale, kept)
             if (round(t1.a, 9), round(t1.b, 9)) not in seen:
                 seen.add((round(t1.a, 9), round(t1.b, 9)))
-                lengths.append((scale, kept, (t1.a + t1.b) / t1.duration_s))
+                lengths.append((scale, kept, t1))
         # a stable sort: where no phase is held at the shortest, every length keeps the speed
-        lengths.sort(key=lambda length: -round(length[2], 6))
-        return [(scale, kept) for scale, kept, _ in lengths]
+        lengths.sort(key=lambda length: -round((length[2].a + length[2].b) / length[2].duration_s, 6))
+        return lengths
 
     def _shortened(self, table1: Table1, scale: float, follow_through: bool = True) -> Table1:
         """Table 1 with the run-up `a` scaled by `scale`, and the follow-through `b` kept
