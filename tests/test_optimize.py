@@ -215,6 +215,9 @@ def test_costs_penalise_falls_refusals_and_misses(spec):
 
 
 def test_throughput_scales_with_workers_on_a_sleeping_job():
+    # The local pool forks per run_many, about 0.1 to 0.2 s on a loaded 2-core machine, inside
+    # the timing; jobs of 0.3 s (real rollouts take seconds) keep that start-up a small part of
+    # the two-worker wall time, so the ratio measures the scaling rather than the fork.
     from sim.benchmarks.optimize_throughput import measure
 
     result = measure(_sleep, list(range(8)), [1, 2], "local")
@@ -225,7 +228,7 @@ def test_throughput_scales_with_workers_on_a_sleeping_job():
 def _sleep(job):
     import time
 
-    time.sleep(0.15)
+    time.sleep(0.3)
     return job
 
 
