@@ -702,6 +702,68 @@ def test_the_contact_precheck_drops_only_candidates_the_full_check_drops(lean, s
     assert pruned == summary(plan())
 
 
+@pytest.mark.parametrize("ball_s, direction_deg", [((0.30, -0.12), 90.0), ((0.25, 0.05), 0.0)])
+def test_contact_poses_beyond_reach_of_a_far_miss_are_refused_as_a_solve_would(
+        lean, spec, monkeypatch, ball_s, direction_deg):
+    """A contact pose near one that its solve left far out of reach is refused unsolved; the
+    plan or refusal, reasons included, is the one that solving every pose gives."""
+    planner, posture, home = lean
+    checks = []
+    check_poses = KickPlanner._check_poses
+    monkeypatch.setattr(KickPlanner, "_check_poses",
+                        lambda self, *a, **k: checks.append(1) or check_poses(self, *a, **k))
+
+    def plan():
+        checks.clear()
+        result = planner.plan("left", posture.pelvis, home, posture.joints,
+                              np.array([*ball_s, BALL_RADIUS]), math.radians(direction_deg),
+                              table1_for(spec, direction_deg))
+        if isinstance(result, Refusal):
+            return result.reason, len(checks)
+        return (result.foot_orientation, result.table1, result.notes,
+                result.kick_curve(0.5).tolist()), len(checks)
+
+    pruned, pruned_checks = plan()
+    monkeypatch.setattr(KickPlanner, "_beyond_reach", lambda self, *a: False)
+    solved, solved_checks = plan()
+    assert pruned == solved
+    assert pruned_checks <= solved_checks
+    if isinstance(pruned, str):  # the far balls: fewer contact poses are solved
+        assert pruned_checks < solved_checks
+
+
+def test_a_pose_is_beyond_reach_only_turned_alike_and_nearer_than_the_miss_less_the_give_up(
+        lean, spec):
+    planner = lean[0]
+    give_up = spec.planning.give_up_miss_m
+    checked = transform(rot_z(0.3), [0.1, -0.1, 0.05])
+    misses = [(checked, give_up + 0.02)]
+    near = transform(rot_z(0.3), [0.1, -0.1, 0.05 + 0.019])
+    assert planner._beyond_reach(near, misses)
+    farther = transform(rot_z(0.3), [0.1, -0.1 + 0.021, 0.05])
+    assert not planner._beyond_reach(farther, misses)
+    turned = transform(rot_z(0.31), [0.1, -0.1, 0.05])
+    assert not planner._beyond_reach(turned, misses)
+    assert not planner._beyond_reach(near, [(checked, give_up)])
+
+
+def test_striking_points_a_face_puts_at_one_place_are_planned_once(lean, spec, monkeypatch):
+    """The heel's striking point is not shifted: its three shifts make one plan per length."""
+    planner, posture, home = lean
+    routed = []
+    check = KickPlanner._check_and_route
+    monkeypatch.setattr(KickPlanner, "_check_and_route", lambda self, plan, *a: routed.append(
+        (plan.table1.a, plan.table1.b, plan.foot_orientation, *plan.strike_offset)) or
+        check(self, plan, *a))
+    monkeypatch.setattr(KickPlanner, "_check_contact", lambda self, *a: None)
+    result = planner.plan("left", posture.pelvis, home, posture.joints,
+                          np.array([0.02, -0.25, BALL_RADIUS]), math.radians(-170.0),
+                          table1_for(spec, -170.0))
+    heel = [r for r in routed if math.isclose(abs(r[2]), math.pi)]
+    assert heel and len(heel) == len(set(heel)), result
+    assert len(routed) == len(set(routed))
+
+
 @pytest.mark.parametrize("direction_deg", [0.0, 45.0, -90.0, 150.0])
 def test_the_sole_swing_keeps_the_striking_face_pointing_at_the_target(direction_deg):
     d = math.radians(direction_deg)

@@ -17,14 +17,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from behaviors.kick.body import (HIP_YAW_PITCH, KickBody, blend_poses, hip_yaw_pitch_window,
-                                 other, rot_z, transform)
+from behaviors.kick.body import (HIP_YAW_PITCH, KickBody, Posture, blend_poses,
+                                 hip_yaw_pitch_window, other, rot_z, transform)
 from behaviors.kick.phases import inverse_time_law, time_law
 from behaviors.motion.bezier import DEGREES, BezierCurve, CompositePath
 from behaviors.motion.leg_ik import POSITION_TOLERANCE_M
 from behaviors.motion.stability import convex_hull, polygon_margin
 from configs.kick_schema import KickSpec, Table1
 
+OUT_OF_REACH = "is out of the leg's reach"
+TOUCHES_BALL = "would touch the ball before the kick"
 
 @dataclass(frozen=True)
 class Refusal:
@@ -290,18 +292,27 @@ class KickPlanner:
         # heights the contact falls (a / (a + b)), not on the curve's length otherwise: a pose
         # that cannot meet the ball is dropped at once, not checked at every such length.
         contact_problems: dict[tuple[float, float, float], str | None] = {}
+        contact_misses: list[tuple[np.ndarray, float]] = []  # see _check_contact
         # A plan whose foot passes the ball with only foot_clearance_m is kept while the other
         # faces, striking points and lengths are tried for ball_margin_m.
         near_ball: KickPlan | None = None
+        # Striking points that a face's shifts put at the same place (the heel is not shifted)
+        # make the same plan: it is checked once.
+        tried: set[tuple[float, ...]] = set()
         for scale, follow_through, scaled in self._curve_lengths(table1):
             for fo in candidates:
                 for shift in shifts:
                     shifted = scaled.model_copy(update={"strike_shift_m": shift})
                     plan = self._plan_with(support, kick_sole, ball, direction, shifted, fo,
                                            start_yaw, com_target)
+                    same = (scaled.a, scaled.b, fo, *np.round(plan.strike_offset, 9))
+                    if same in tried:
+                        continue
+                    tried.add(same)
                     key = (fo, shift, round(plan.contact_fraction, 9))
                     if key not in contact_problems:
-                        contact_problems[key] = self._check_contact(plan, pelvis, joints)
+                        contact_problems[key] = self._check_contact(plan, pelvis, joints,
+                                                                    contact_misses)
                     problem = contact_problems[key] or self._check_and_route(plan, pelvis, joints)
                     if problem is None:
                         problem = self._fit_to_joint_speeds(plan, joints)
@@ -553,16 +564,41 @@ class KickPlanner:
 
     # --- checking -------------------------------------------------------------------------
 
-    def _check_contact(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray
-                       ) -> str | None:
+    def _check_contact(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray,
+                       misses: list[tuple[np.ndarray, float]] | None = None) -> str | None:
         """What is wrong with the kicking sole's pose at contact (the striking face on the
         ball), solved from the pelvis given, or None: a quick test that no run scale can pass
-        when it fails (the contact pose is the same at every scale with the same a / (a + b))."""
+        when it fails (the contact pose is the same at every scale with the same a / (a + b)).
+
+        `misses` (optional) holds the contact poses (S) checked before from the same pelvis,
+        each with how far (m) the kicking ankle fell short of it when its solve ended; this
+        pose's is added. A pose turned as one of them and nearer to it than that shortfall
+        less `give_up_miss_m` is out of reach without a solve. The distance from an ankle
+        target to the leg's reachable positions changes by at most as much as the target
+        moves, and from the same pelvis the solve corrects the pelvis by about as much for
+        both (the CoM and the yaw move with the posture): its solve would fall short by more
+        than `give_up_miss_m` too, which ends it out of reach. Refused kicks spent most of
+        their planning solving contact poses a few millimetres apart (one per run scale and
+        striking point) that all ended 3 to 8 cm out of reach; on 48 plans recorded in
+        matches and kicks, the same plans and refusals came out."""
         contact = plan.sole_on_kick_curve(plan.contact_fraction)
+        if misses is not None and self._beyond_reach(contact, misses):
+            return f"kick curve at contact: {OUT_OF_REACH}"
+        postures: list[Posture] = []
         problem, _, _ = self._check_poses(plan, [contact], pelvis, joints, on_kick_curve=False,
                                           max_tilts_deg=np.array([self.spec.planning.max_sole_tilt_deg]),
-                                          anchor=plan.strike_offset)
+                                          anchor=plan.strike_offset, postures=postures)
+        if misses is not None:
+            misses.append((contact, getattr(postures[0].legs, plan.kick).position_error_m))
         return None if problem is None else f"kick curve at contact: {problem.removeprefix('point 0 ')}"
+
+    def _beyond_reach(self, sole: np.ndarray, misses: list[tuple[np.ndarray, float]]) -> bool:
+        """Whether kicking sole pose `sole` (S) lies out of reach by the first-solve shortfalls
+        `misses` of other poses (see :meth:`_check_contact`)."""
+        give_up = self.spec.planning.give_up_miss_m
+        return any(np.allclose(sole[:3, :3], other[:3, :3], rtol=0.0, atol=1e-12)
+                   and miss - float(np.linalg.norm(sole[:3, 3] - other[:3, 3])) > give_up
+                   for other, miss in misses)
 
     def _check_and_route(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray
                          ) -> str | None:
@@ -646,9 +682,17 @@ class KickPlanner:
         margins = sorted({p.ball_margin_m, p.foot_clearance_m}, reverse=True) if forward else [None]
         ts = plan.kick_check_ts
         problem = None
+        # What failed a route for another reason than the ball fails it at every margin (the
+        # postures do not depend on the margin, and the ball is checked last at each point), and
+        # so does a route that is another's double: their problems are not solved again.
+        failed: dict[tuple, str] = {}
         for margin in margins:
             for route in self._carry_routes(start, end, plan.ball, plan.kick, plan.support,
                                             forward):
+                same = tuple(np.round(np.concatenate([c.points for c in route.curves]), 12).ravel())
+                if same in failed and not failed[same].endswith(TOUCHES_BALL):
+                    problem = failed[same]
+                    continue
                 setattr(plan, f"{name}_curve", route)
                 if forward:  # the route's length sets the carry's duration
                     plan.raise_s = self.carry_duration(route)
@@ -667,6 +711,7 @@ class KickPlanner:
                     if forward:
                         plan.raise_ball_margin_m = float(margin)
                     return None, after, clearance
+                failed[same] = problem
         return problem, history, 0.0
 
     def _check_poses(self, plan: KickPlan, poses: list[np.ndarray], pelvis: np.ndarray,
@@ -675,7 +720,8 @@ class KickPlanner:
                      anchor_weights: list[float] | None = None, miss_m: float = 0.0,
                      yaw_times: list[float] | None = None,
                      yaw_history: list[tuple[float, float]] | None = None,
-                     keep_pelvises: bool = True) -> tuple[str | None, np.ndarray, float]:
+                     keep_pelvises: bool = True, postures: list[Posture] | None = None
+                     ) -> tuple[str | None, np.ndarray, float]:
         """(problem or None, the last pelvis, the least clearance) for kicking sole poses: each
         must be reachable with the sole tilted at most its limit (`max_tilts_deg`, one per
         pose; by default the carry limit), clear of the support foot and, with
@@ -688,7 +734,8 @@ class KickPlanner:
         each posture's (time, HipYawPitch) is appended to it) each posture's HipYawPitch is
         kept within what its motor can reach from the ones before, and at the last value
         where others do no better.
-        `keep_pelvises` False: a look at the kick curve that does not set its warm starts."""
+        `keep_pelvises` False: a look at the kick curve that does not set its warm starts.
+        Each posture solved is appended to `postures` when it is given."""
         p = self.spec.planning
         target = plan.com_target
         if max_tilts_deg is None:
@@ -710,6 +757,8 @@ class KickPlanner:
                                       anchor_weight=1.0 if anchor_weights is None
                                       else anchor_weights[k], yaw_window=window, yaw_hold=hold)
             current = posture.pelvis
+            if postures is not None:
+                postures.append(posture)
             if on_kick_curve and keep_pelvises:
                 plan.kick_pelvises.append(current)
             if yaw_times is not None:
@@ -718,7 +767,7 @@ class KickPlanner:
             support_solution = getattr(posture.legs, plan.support)
             if (not support_solution.position_reachable
                     or kick_solution.position_error_m > max(miss_m, POSITION_TOLERANCE_M)):
-                return f"point {k} is out of the leg's reach", current, worst
+                return f"point {k} {OUT_OF_REACH}", current, worst
             if kick_solution.tilt_error_rad > max_tilt:
                 return (f"point {k} needs the sole tilted by "
                         f"{math.degrees(kick_solution.tilt_error_rad):.1f} deg", current, worst)
@@ -729,7 +778,7 @@ class KickPlanner:
                 return f"point {k} brings the feet within {1000 * clearance:.0f} mm", current, worst
             if ball_margin_m is not None and self._touches_ball(plan, reached, poses[0],
                                                                 ball_margin_m):
-                return f"point {k} would touch the ball before the kick", current, worst
+                return f"point {k} {TOUCHES_BALL}", current, worst
         return None, current, worst
 
     def _touches_ball(self, plan: KickPlan, sole: np.ndarray, home: np.ndarray,
