@@ -2,6 +2,7 @@
 planner's choices and refusals, the phases' time laws, kick power, and kicks in the simulator."""
 from __future__ import annotations
 
+import copy
 import math
 
 import numpy as np
@@ -702,11 +703,14 @@ def test_the_contact_precheck_drops_only_candidates_the_full_check_drops(lean, s
     assert pruned == summary(plan())
 
 
-@pytest.mark.parametrize("ball_s, direction_deg", [((0.30, -0.12), 90.0), ((0.25, 0.05), 0.0)])
+@pytest.mark.parametrize("ball_s, direction_deg, fewer", [((0.30, -0.12), 90.0, True),
+                                                          ((0.25, 0.05), 0.0, False)])
 def test_contact_poses_beyond_reach_of_a_far_miss_are_refused_as_a_solve_would(
-        lean, spec, monkeypatch, ball_s, direction_deg):
-    """A contact pose near one that its solve left far out of reach is refused unsolved; the
-    plan or refusal, reasons included, is the one that solving every pose gives."""
+        lean, spec, monkeypatch, ball_s, direction_deg, fewer):
+    """A contact pose near one whose solve gave up in its first pass is refused unsolved;
+    the plan or refusal, reasons included, is the one that solving every pose gives. (Far
+    ahead every contact pose is given up so; at (0.25, 0.05) the poses go out of reach only
+    as the pelvis is corrected, and all are solved.)"""
     planner, posture, home = lean
     checks = []
     check_poses = KickPlanner._check_poses
@@ -727,9 +731,56 @@ def test_contact_poses_beyond_reach_of_a_far_miss_are_refused_as_a_solve_would(
     monkeypatch.setattr(KickPlanner, "_beyond_reach", lambda self, *a: False)
     solved, solved_checks = plan()
     assert pruned == solved
-    assert pruned_checks <= solved_checks
-    if isinstance(pruned, str):  # the far balls: fewer contact poses are solved
-        assert pruned_checks < solved_checks
+    assert pruned_checks < solved_checks / 3 if fewer else pruned_checks == solved_checks
+
+
+@pytest.fixture(scope="module")
+def near_ball_plan(lean, spec):
+    """Between the feet toward +60 no raise route keeps ball_margin_m: the plan passes the
+    ball with foot_clearance_m."""
+    return _plan_at(lean, spec, (0.14, -0.06), 60.0)[2]
+
+
+def test_a_raise_route_that_failed_for_no_ball_reason_is_not_solved_again(lean, spec,
+                                                                          near_ball_plan,
+                                                                          monkeypatch):
+    """A route that failed at ball_margin_m for another reason than the ball fails at
+    foot_clearance_m too and is not solved again; one that touched the ball is. The checks
+    are stand-ins here: the first route is out of reach, the others touch the ball at the
+    larger margin, and at the smaller the second passes."""
+    planner, posture, _ = lean
+    p = spec.planning
+    solved = []
+
+    def check_poses(self, plan, poses, *args, ball_margin_m=None, **kwargs):
+        route = tuple(np.round(plan.raise_curve.points, 12).ravel())
+        solved.append((route, ball_margin_m))
+        order = [r for r, _ in dict.fromkeys(solved)]
+        if order.index(route) == 0:
+            return "point 3 is out of the leg's reach", posture.pelvis, 0.0
+        if ball_margin_m == p.ball_margin_m or order.index(route) > 1:
+            return "point 5 would touch the ball before the kick", posture.pelvis, 0.0
+        return None, posture.pelvis, 0.02
+
+    monkeypatch.setattr(KickPlanner, "_check_poses", check_poses)
+
+    def route():
+        solved.clear()
+        plan = copy.deepcopy(near_ball_plan)
+        start, end = plan.raise_curve(0.0), plan.sole_on_kick_curve(0.0)[:3, 3]
+        problem, _, _ = planner._route(plan, "raise", start, end, posture.pelvis,
+                                       posture.joints, [0.0] * len(plan.kick_check_ts),
+                                       [(0.0, 0.0)])
+        return problem, plan.raise_ball_margin_m, plan.raise_curve.points.tolist()
+
+    skipped = route()
+    first_route = solved[0][0]
+    assert [m for r, m in solved if r == first_route] == [p.ball_margin_m]
+    assert skipped[0] is None and skipped[1] == p.foot_clearance_m
+    monkeypatch.setattr(KickPlanner, "_fails_at_any_margin", staticmethod(lambda *a: None))
+    assert route() == skipped
+    # solved again at the smaller margin (and here where a later route doubles it, too)
+    assert [m for r, m in solved if r == first_route][-1] == p.foot_clearance_m
 
 
 def test_a_pose_is_beyond_reach_only_turned_alike_and_nearer_than_the_miss_less_the_give_up(
@@ -827,9 +878,11 @@ def test_the_raise_keeps_its_margin_from_the_ball_where_a_route_can(lean, spec):
     assert margin > spec.planning.foot_clearance_m
     for t in np.linspace(0.0, 1.0, 41):
         assert not planner._touches_ball(plan, plan.sole_on_raise_curve(float(t)), home, margin)
-    # where no route keeps that margin the plan still stands, with foot_clearance_m (1 cm
-    # nearer, the foot goes over the ball)
-    _plan_at(lean, spec, (0.144, -0.052), 90.0)
+
+
+def test_where_no_route_keeps_the_ball_margin_the_plan_passes_with_foot_clearance(
+        spec, near_ball_plan):
+    assert near_ball_plan.raise_ball_margin_m == spec.planning.foot_clearance_m
 
 
 def test_bench_path_pools_the_kicks_samples_into_one_rms():

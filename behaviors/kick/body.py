@@ -81,6 +81,9 @@ class Posture:
     pelvis: np.ndarray  # 4x4, S frame
     legs: LegsSolution
     com_xy: np.ndarray  # planned CoM ground projection in S (m)
+    # How far (m) the kicking ankle fell short of its target in the solve's first pass, from
+    # the pelvis given and before any correction of the pelvis or anchor shift of the target.
+    first_kick_miss_m: float = 0.0
 
     @property
     def reachable(self) -> bool:
@@ -220,9 +223,12 @@ class KickBody:
         # one more solve than CoM corrections: the pelvis returned is the one last solved with
         iterations = max(com_iterations + 1 if com_target is not None else 1, yaw_iterations)
         turn = PelvisTurn()
+        first_miss = 0.0
         for k in range(iterations):
             legs = self._solve_legs(support, pelvis, support_ankle, kick_ankle, yaw_window,
                                     yaw_hold)
+            if k == 0:
+                first_miss = getattr(legs, kick).position_error_m
             for side in (support, kick):
                 joints[leg_indices(side)] = getattr(legs, side).angles
             residual = getattr(legs, support).yaw_error_rad
@@ -245,7 +251,7 @@ class KickBody:
             if anchor_target is not None:
                 kick_ankle[:3, 3] += self._anchor_shift(getattr(legs, kick), pelvis, kick_ankle,
                                                         anchor, anchor_target)
-        return Posture(joints, pelvis, legs, com_xy)
+        return Posture(joints, pelvis, legs, com_xy, first_miss)
 
     def _anchor_shift(self, solution, pelvis: np.ndarray, kick_ankle: np.ndarray,
                       anchor: np.ndarray, anchor_target: np.ndarray) -> np.ndarray:

@@ -25,8 +25,10 @@ from behaviors.motion.leg_ik import POSITION_TOLERANCE_M
 from behaviors.motion.stability import convex_hull, polygon_margin
 from configs.kick_schema import KickSpec, Table1
 
+# The endings of two of the checks' problems (after "point K "), which the planner reads back.
 OUT_OF_REACH = "is out of the leg's reach"
 TOUCHES_BALL = "would touch the ball before the kick"
+
 
 @dataclass(frozen=True)
 class Refusal:
@@ -305,10 +307,10 @@ class KickPlanner:
                     shifted = scaled.model_copy(update={"strike_shift_m": shift})
                     plan = self._plan_with(support, kick_sole, ball, direction, shifted, fo,
                                            start_yaw, com_target)
-                    same = (scaled.a, scaled.b, fo, *np.round(plan.strike_offset, 9))
-                    if same in tried:
+                    candidate = (scaled.a, scaled.b, fo, *np.round(plan.strike_offset, 9))
+                    if candidate in tried:
                         continue
-                    tried.add(same)
+                    tried.add(candidate)
                     key = (fo, shift, round(plan.contact_fraction, 9))
                     if key not in contact_problems:
                         contact_problems[key] = self._check_contact(plan, pelvis, joints,
@@ -571,16 +573,17 @@ class KickPlanner:
         when it fails (the contact pose is the same at every scale with the same a / (a + b)).
 
         `misses` (optional) holds the contact poses (S) checked before from the same pelvis,
-        each with how far (m) the kicking ankle fell short of it when its solve ended; this
-        pose's is added. A pose turned as one of them and nearer to it than that shortfall
-        less `give_up_miss_m` is out of reach without a solve. The distance from an ankle
-        target to the leg's reachable positions changes by at most as much as the target
-        moves, and from the same pelvis the solve corrects the pelvis by about as much for
-        both (the CoM and the yaw move with the posture): its solve would fall short by more
-        than `give_up_miss_m` too, which ends it out of reach. Refused kicks spent most of
-        their planning solving contact poses a few millimetres apart (one per run scale and
-        striking point) that all ended 3 to 8 cm out of reach; on 48 plans recorded in
-        matches and kicks, the same plans and refusals came out."""
+        each with how far (m) the kicking ankle fell short of its target in the solve's first
+        pass (:attr:`Posture.first_kick_miss_m`); this pose's is added. A pose turned as one of
+        them and nearer to it than that shortfall less `give_up_miss_m` is out of reach
+        without a solve: the first pass solves the legs from the pelvis given, and the distance
+        from an ankle target to the leg's reachable positions changes by at most as much as
+        the target moves, so its first pass would fall short by more than `give_up_miss_m`,
+        which ends the solve out of reach. (This holds as far as the IK finds the nearest
+        reachable position. A shortfall after the later passes is no such bound: there, 2 mm
+        of target moved it by 3.5 cm.) Far balls' refused kicks spent most of their planning
+        solving contact poses a few millimetres apart, one per run scale and striking point,
+        each given up in its first pass."""
         contact = plan.sole_on_kick_curve(plan.contact_fraction)
         if misses is not None and self._beyond_reach(contact, misses):
             return f"kick curve at contact: {OUT_OF_REACH}"
@@ -589,16 +592,16 @@ class KickPlanner:
                                           max_tilts_deg=np.array([self.spec.planning.max_sole_tilt_deg]),
                                           anchor=plan.strike_offset, postures=postures)
         if misses is not None:
-            misses.append((contact, getattr(postures[0].legs, plan.kick).position_error_m))
+            misses.append((contact, postures[0].first_kick_miss_m))
         return None if problem is None else f"kick curve at contact: {problem.removeprefix('point 0 ')}"
 
     def _beyond_reach(self, sole: np.ndarray, misses: list[tuple[np.ndarray, float]]) -> bool:
-        """Whether kicking sole pose `sole` (S) lies out of reach by the first-solve shortfalls
-        `misses` of other poses (see :meth:`_check_contact`)."""
+        """Whether kicking sole pose `sole` (S) lies out of reach by the first-pass shortfalls
+        (m) `misses` of other sole poses (S; see :meth:`_check_contact`)."""
         give_up = self.spec.planning.give_up_miss_m
-        return any(np.allclose(sole[:3, :3], other[:3, :3], rtol=0.0, atol=1e-12)
-                   and miss - float(np.linalg.norm(sole[:3, 3] - other[:3, 3])) > give_up
-                   for other, miss in misses)
+        return any(np.allclose(sole[:3, :3], checked[:3, :3], rtol=0.0, atol=1e-12)
+                   and miss - float(np.linalg.norm(sole[:3, 3] - checked[:3, 3])) > give_up
+                   for checked, miss in misses)
 
     def _check_and_route(self, plan: KickPlan, pelvis: np.ndarray, joints: np.ndarray
                          ) -> str | None:
@@ -682,16 +685,14 @@ class KickPlanner:
         margins = sorted({p.ball_margin_m, p.foot_clearance_m}, reverse=True) if forward else [None]
         ts = plan.kick_check_ts
         problem = None
-        # What failed a route for another reason than the ball fails it at every margin (the
-        # postures do not depend on the margin, and the ball is checked last at each point), and
-        # so does a route that is another's double: their problems are not solved again.
-        failed: dict[tuple, str] = {}
+        failed: dict[tuple[float, ...], str] = {}  # route points -> what failed it
         for margin in margins:
             for route in self._carry_routes(start, end, plan.ball, plan.kick, plan.support,
                                             forward):
-                same = tuple(np.round(np.concatenate([c.points for c in route.curves]), 12).ravel())
-                if same in failed and not failed[same].endswith(TOUCHES_BALL):
-                    problem = failed[same]
+                route_key = tuple(np.round(route.points, 12).ravel())
+                known = self._fails_at_any_margin(failed, route_key)
+                if known is not None:
+                    problem = known
                     continue
                 setattr(plan, f"{name}_curve", route)
                 if forward:  # the route's length sets the carry's duration
@@ -711,8 +712,19 @@ class KickPlanner:
                     if forward:
                         plan.raise_ball_margin_m = float(margin)
                     return None, after, clearance
-                failed[same] = problem
+                failed[route_key] = problem
         return problem, history, 0.0
+
+    @staticmethod
+    def _fails_at_any_margin(failed: dict[tuple[float, ...], str],
+                             route_key: tuple[float, ...]) -> str | None:
+        """What failed the route `route_key` (its points) at a larger ball margin, if that
+        fails it at every margin: a reason other than the ball. The postures do not depend on
+        the margin, and at each point the ball is checked last, with a margin that only
+        shrinks with `ball_margin_m` (:meth:`_touches_ball`), so the points before passed at
+        the smaller margin too. (A route that doubles another is so not solved again.)"""
+        problem = failed.get(route_key)
+        return None if problem is None or problem.endswith(TOUCHES_BALL) else problem
 
     def _check_poses(self, plan: KickPlan, poses: list[np.ndarray], pelvis: np.ndarray,
                      joints: np.ndarray, on_kick_curve: bool, ball_margin_m: float | None = None,
