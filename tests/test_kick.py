@@ -878,6 +878,8 @@ def test_the_raise_keeps_its_margin_from_the_ball_where_a_route_can(lean, spec):
     assert margin > spec.planning.foot_clearance_m
     for t in np.linspace(0.0, 1.0, 41):
         assert not planner._touches_ball(plan, plan.sole_on_raise_curve(float(t)), home, margin)
+    # 1 cm nearer the support foot the ball is still kicked
+    _plan_at(lean, spec, (0.144, -0.052), 90.0)
 
 
 def test_where_no_route_keeps_the_ball_margin_the_plan_passes_with_foot_clearance(
