@@ -59,15 +59,18 @@ table1_by_direction:
   # cruise time law, seed 0, #1 toward +90 and -90 and #2 toward -90: 0.22 s spread 189 / 99
   # / 46 mm against 275 / 158 / 58 at 0.18 s, but went 0.78 / 0.86 / 0.87 m against 1.00 /
   # 1.06 / 1.02, which would take the mean distance of bench kick below 1.0 m). Asked a distance, it is scaled by the power
-  # table's duration over table1's 0.34 s (0.32 s until the cruise law): 0.19 s for 1.2 m,
-  # 0.11 s beyond 1.53 m.
-  # The follow-through b: 5 cm, as forward (4 cm until the 20th session, 0.18 s; the phase
-  # lengthened with it at the same speed). The foot pushes the ball for about 0.1 s after the
-  # first touch, and with 4 cm the push ended sooner: with the follow-through kept when
-  # shortened (planning.run_scales), the six side cells spread 38 to 170 mm per axis with 4 cm
-  # and 30 to 59 with 5 cm (10 kicks a cell, bench kick's seed-0 jobs), and now go about as
-  # far as the forward kick.
-  - {inward_deg: 90, a: 0.03, b: 0.05, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.206, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: -0.05}
+  # table's duration over table1's 0.34 s (0.32 s until the cruise law): 0.24 s for 1.2 m,
+  # 0.14 s beyond 1.53 m.
+  # The follow-through b: 7 cm (4 cm until the 20th session, then 5; the phase lengthened
+  # with it at the same speed, 0.457 m/s in the cruise). The foot pushes the ball for about
+  # 0.1 s after the first touch (4.6 cm at that speed), the ball rolling at the foot's speed
+  # by the end of it (per-step probe, 22nd session). With 5 cm the push ended in the cruise's
+  # last ramp, so a contact a few milliseconds later made a slower ball: the six side cells
+  # spread 30 to 59 mm per axis on seed 0 and 31 to 83 on seed 1 with 5 cm, 34 to 60 and 34
+  # to 81 with 7 cm, where the worst were a mix of standing and walked kicks (#1 toward +90)
+  # and of curves shortened to 3.5 cm (#3 toward -90; planning.min_follow_through_m); 4 cm
+  # had spread 38 to 170 mm (10 kicks a cell, bench kick's jobs).
+  - {inward_deg: 90, a: 0.03, b: 0.07, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.2575, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: -0.05}
 
 curve: cubic            # linear | quadratic | cubic (quadratic uses hP0, hP1 and hP3)
 # How the curve parameter runs in time during the Kick phase: linear | smoothstep |
@@ -168,7 +171,11 @@ planning:
   # (bench kick seed 0).
   run_scales: [1.0, 0.75, 0.5, 0.35, 0.25]
   min_kick_duration_s: 0.1   # a shortened Kick phase lasts at least this long
-  min_follow_through_m: 0.035  # b is not shortened below this (past the ball's near surface)
+  # b is not shortened below this (m past the ball's near surface): the push's length (see
+  # table1_by_direction). Shortened to 3.5 cm, three side kicks of ten went 0.1 to 0.15 m
+  # shorter than the rest of their cell (bench kick seed 1, #3 toward -90); a kick that
+  # fits only so is refused, and the player walks first.
+  min_follow_through_m: 0.05
   # Where Table 1's striking point does not fit, these are tried (m along the face: toward the
   # toes on a side face, toward the big toe on the front, kept 1 cm from the face's ends): a
   # ball near the support foot is struck with the inner part of the toes, one far out with the

@@ -464,12 +464,20 @@ def test_a_shortened_curve_keeps_its_follow_through_and_foot_speed(lean, spec):
     assert kept.b == t1.b  # the follow-through is kept: the foot pushes the ball through it
     assert (kept.a + kept.b) / kept.duration_s == pytest.approx((t1.a + t1.b) / t1.duration_s)
     scales = spec.planning.run_scales
+    # The forward kick's b is the shortest follow-through allowed (the push's length): no
+    # length shortens it. The side kick's is longer, and is shortened only after every
+    # run-up has been tried with all of it.
+    assert t1.b == spec.planning.min_follow_through_m
     assert [(scale, kept) for scale, kept, _ in planner._curve_lengths(t1)] == [
-        (scale, True) for scale in scales] + [
-        (scale, False) for scale in scales if scale < 1.0]  # kept first, at every scale
-    short = planner._shortened(t1, 0.25, follow_through=False)
-    assert short.a == pytest.approx(0.25 * t1.a)
-    assert short.b == pytest.approx(max(0.25 * t1.b, min(t1.b, spec.planning.min_follow_through_m)))
+        (scale, True) for scale in scales]
+    side = table1_for(spec, 90.0)
+    assert side.b > spec.planning.min_follow_through_m
+    assert [(scale, kept) for scale, kept, _ in planner._curve_lengths(side)] == [
+        (scale, True) for scale in scales] + [(scale, False) for scale in scales if scale < 1.0]
+    short = planner._shortened(side, 0.25, follow_through=False)
+    assert short.a == pytest.approx(0.25 * side.a)
+    assert short.b == pytest.approx(spec.planning.min_follow_through_m)
+    t1 = side
     speed = (t1.a + t1.b) / t1.duration_s
     assert (short.a + short.b) / short.duration_s == pytest.approx(speed) or \
         short.duration_s == pytest.approx(min(t1.duration_s, spec.planning.min_kick_duration_s))
@@ -1074,6 +1082,19 @@ def _hip_yaw_pitch_steps(planner, spec, posture, plan, phase, windowed: bool,
     return steps if signed else np.abs(steps)
 
 
+def _cross_kick(lean, spec):
+    """A cross kick toward +60 deg, the ball 16 cm ahead of the kicking foot and 6 cm toward
+    the support foot: it fits with a 3.5 cm follow-through (Table 1's here; the planner does
+    not shorten one below min_follow_through_m)."""
+    planner, posture, home = lean
+    ball = np.array([home[0, 3] + 0.16, home[1, 3] + 0.06, BALL_RADIUS])
+    short = table1_for(spec, 60.0).model_copy(update={"b": 0.035})
+    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(60.0),
+                        short)
+    assert not isinstance(plan, Refusal), plan
+    return plan
+
+
 def test_the_executed_hip_yaw_pitch_changes_its_speed_no_faster_than_allowed(lean, spec):
     """Two HipYawPitch values can orient the sole about as well; solved afresh every cycle,
     the Return's posture jumped between them (16 deg in one cycle in bench kick, and the robot
@@ -1082,10 +1103,7 @@ def test_the_executed_hip_yaw_pitch_changes_its_speed_no_faster_than_allowed(lea
     within the motor's and changes by at most hip_yaw_pitch_max_acceleration_radps2 from
     cycle to cycle, in Raise and Return."""
     planner, posture, home = lean
-    ball = np.array([home[0, 3] + 0.16, home[1, 3] + 0.06, BALL_RADIUS])
-    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(60.0),
-                        table1_for(spec, 60.0))
-    assert not isinstance(plan, Refusal), plan
+    plan = _cross_kick(lean, spec)
     change = spec.planning.hip_yaw_pitch_max_acceleration_radps2 * CYCLE_S ** 2
     turn = planner.body.model.max_velocity[JOINT_INDEX["LHipYawPitch"]] * CYCLE_S
     free = _hip_yaw_pitch_steps(planner, spec, posture, plan, Phase.RETURN, windowed=False,
@@ -1180,10 +1198,7 @@ def test_the_pelvis_turn_settles_the_support_legs_yaw_along_a_cross_kick(lean, s
     pose solved from the Lean's pelvis) it is within 0.3 deg; keeping an old bracket's end
     while the CoM shift moved the root left up to 0.9 deg."""
     planner, posture, home = lean
-    ball = np.array([home[0, 3] + 0.16, home[1, 3] + 0.06, BALL_RADIUS])
-    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(60.0),
-                        table1_for(spec, 60.0))
-    assert not isinstance(plan, Refusal), plan
+    plan = _cross_kick(lean, spec)
     p = spec.planning
     worst = 0.0
     for t in np.linspace(0.0, 1.0, 29):
@@ -1319,13 +1334,14 @@ def test_the_exit_speed_is_read_after_the_last_touch_and_again_after_a_later_one
 
 
 def test_where_no_run_up_fits_with_the_whole_follow_through_it_is_shortened_too(lean, spec):
-    """A cross kick toward +60 deg, the ball 16 cm ahead of the kicking foot and 6 cm toward
-    the support foot, has no feasible curve with its 5 cm follow-through at any run-up: it is
-    planned with the follow-through shortened too (the reach kicks had before it was kept)."""
+    """A side kick toward +90 deg, the ball 15 cm ahead of the kicking foot and 10.7 cm
+    toward the support foot, has no feasible curve with its 7 cm follow-through at any
+    run-up: it is planned with the follow-through shortened too, but not below
+    min_follow_through_m (the foot pushes the ball for about 0.1 s after the first touch)."""
     planner, posture, home = lean
-    ball = np.array([home[0, 3] + 0.16, home[1, 3] + 0.06, BALL_RADIUS])
-    t1 = table1_for(spec, 60.0)
-    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(60.0), t1)
+    ball = np.array([home[0, 3] + 0.15, home[1, 3] + 0.107, BALL_RADIUS])
+    t1 = table1_for(spec, 90.0)
+    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(90.0), t1)
     assert not isinstance(plan, Refusal), plan
-    assert plan.table1.b < t1.b and plan.table1.a < t1.a
+    assert spec.planning.min_follow_through_m <= plan.table1.b < t1.b and plan.table1.a < t1.a
     assert any("follow-through" in note and "kept" not in note for note in plan.notes)
