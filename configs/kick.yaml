@@ -64,12 +64,15 @@ table1_by_direction:
   # The follow-through b: 7 cm (4 cm until the 20th session, then 5; the phase lengthened
   # with it at the same speed, 0.457 m/s in the cruise). The foot pushes the ball for about
   # 0.1 s after the first touch (4.6 cm at that speed), the ball rolling at the foot's speed
-  # by the end of it (per-step probe, 22nd session). With 5 cm the push ended in the cruise's
-  # last ramp, so a contact a few milliseconds later made a slower ball: the six side cells
-  # spread 30 to 59 mm per axis on seed 0 and 31 to 83 on seed 1 with 5 cm, 34 to 60 and 34
-  # to 81 with 7 cm, where the worst were a mix of standing and walked kicks (#1 toward +90)
-  # and of curves shortened to 3.5 cm (#3 toward -90; planning.min_follow_through_m); 4 cm
-  # had spread 38 to 170 mm (10 kicks a cell, bench kick's jobs).
+  # by the end of it (per-step probe, 22nd session). The foot cruises b less the last ramp
+  # (8.8 % of the curve's length) after contact: 6.1 cm with 7 cm, 4.3 with 5. With 5 cm the
+  # push ended in that ramp, so a contact a few milliseconds later made a slower ball. (Kicks
+  # between 45 and 90 deg take b in between: 5.7 cm at 60.) The six side cells
+  # spread 30 to 59 mm per axis on seed 0 and 31 to 83 on seed 1 with 5 cm (bench kick),
+  # 34 to 60 and 34 to 81 with 7 cm (bench kick's jobs), the worst a mix of standing and
+  # walked kicks (#1 toward +90) and of curves shortened to 3.5 cm (#3 toward -90), and 34
+  # to 60 and 34 to 59 with 7 cm and planning.min_follow_through_m 5 cm (bench kick); 4 cm
+  # had spread 38 to 170 mm (10 kicks a cell).
   - {inward_deg: 90, a: 0.03, b: 0.07, hP0: 0.045, hP1: 0.045, hP2: 0.045, hP3: 0.045, duration_s: 0.2575, strike_shift_m: 0.035, sole_swing_deg: 0.0, aim_offset_deg: -0.05}
 
 curve: cubic            # linear | quadratic | cubic (quadratic uses hP0, hP1 and hP3)
@@ -171,10 +174,10 @@ planning:
   # (bench kick seed 0).
   run_scales: [1.0, 0.75, 0.5, 0.35, 0.25]
   min_kick_duration_s: 0.1   # a shortened Kick phase lasts at least this long
-  # b is not shortened below this (m past the ball's near surface): the push's length (see
-  # table1_by_direction). Shortened to 3.5 cm, three side kicks of ten went 0.1 to 0.15 m
-  # shorter than the rest of their cell (bench kick seed 1, #3 toward -90); a kick that
-  # fits only so is refused, and the player walks first.
+  # b is not shortened below this (m past the ball's near surface; the forward kick's b).
+  # Shortened to 3.5 cm, three side kicks of ten went 0.1 to 0.15 m shorter than the rest of
+  # their cell (bench kick seed 1, #3 toward -90); a kick that fits only so is refused, and
+  # the player walks first.
   min_follow_through_m: 0.05
   # Where Table 1's striking point does not fit, these are tried (m along the face: toward the
   # toes on a side face, toward the big toe on the front, kept 1 cm from the face's ends): a

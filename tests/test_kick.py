@@ -477,6 +477,9 @@ def test_a_shortened_curve_keeps_its_follow_through_and_foot_speed(lean, spec):
     short = planner._shortened(side, 0.25, follow_through=False)
     assert short.a == pytest.approx(0.25 * side.a)
     assert short.b == pytest.approx(spec.planning.min_follow_through_m)
+    # no length goes below min_follow_through_m: a kick that fits only so is refused
+    assert min(t.b for table in (t1, side) for _, _, t in planner._curve_lengths(table)) \
+        == pytest.approx(spec.planning.min_follow_through_m)
     t1 = side
     speed = (t1.a + t1.b) / t1.duration_s
     assert (short.a + short.b) / short.duration_s == pytest.approx(speed) or \
@@ -1083,9 +1086,12 @@ def _hip_yaw_pitch_steps(planner, spec, posture, plan, phase, windowed: bool,
 
 
 def _cross_kick(lean, spec):
-    """A cross kick toward +60 deg, the ball 16 cm ahead of the kicking foot and 6 cm toward
-    the support foot: it fits with a 3.5 cm follow-through (Table 1's here; the planner does
-    not shorten one below min_follow_through_m)."""
+    """A demanding cross kick: toward +60 deg, the ball 16 cm ahead of the kicking foot and 6
+    cm toward the support foot. The planner refuses it with the configured Table 1 (it would
+    need a follow-through below min_follow_through_m); here Table 1's own b is set to 3.5 cm,
+    which the planner keeps, and the whole run-up then fits. (Its Kick phase keeps the 60 deg
+    duration, so the foot is slower than in a planned kick; these tests are about the Raise's
+    and the Return's postures.)"""
     planner, posture, home = lean
     ball = np.array([home[0, 3] + 0.16, home[1, 3] + 0.06, BALL_RADIUS])
     short = table1_for(spec, 60.0).model_copy(update={"b": 0.035})
@@ -1336,8 +1342,8 @@ def test_the_exit_speed_is_read_after_the_last_touch_and_again_after_a_later_one
 def test_where_no_run_up_fits_with_the_whole_follow_through_it_is_shortened_too(lean, spec):
     """A side kick toward +90 deg, the ball 15 cm ahead of the kicking foot and 10.7 cm
     toward the support foot, has no feasible curve with its 7 cm follow-through at any
-    run-up: it is planned with the follow-through shortened too, but not below
-    min_follow_through_m (the foot pushes the ball for about 0.1 s after the first touch)."""
+    run-up: it is planned with the follow-through shortened too (to 52.5 mm, with 75 % of
+    the run-up)."""
     planner, posture, home = lean
     ball = np.array([home[0, 3] + 0.15, home[1, 3] + 0.107, BALL_RADIUS])
     t1 = table1_for(spec, 90.0)
@@ -1345,3 +1351,4 @@ def test_where_no_run_up_fits_with_the_whole_follow_through_it_is_shortened_too(
     assert not isinstance(plan, Refusal), plan
     assert spec.planning.min_follow_through_m <= plan.table1.b < t1.b and plan.table1.a < t1.a
     assert any("follow-through" in note and "kept" not in note for note in plan.notes)
+
