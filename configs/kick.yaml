@@ -175,9 +175,9 @@ planning:
   run_scales: [1.0, 0.75, 0.5, 0.35, 0.25]
   min_kick_duration_s: 0.1   # a shortened Kick phase lasts at least this long
   # b is not shortened below this (m past the ball's near surface; the forward kick's b).
-  # Shortened to 3.5 cm, three side kicks of ten went 0.1 to 0.15 m shorter than the rest of
-  # their cell (bench kick seed 1, #3 toward -90); a kick that fits only so is refused, and
-  # the player walks first.
+  # Shortened to 3.5 cm, three side kicks of ten went 0.06 to 0.17 m shorter than the mean
+  # of their cell's other seven (bench kick seed 1, #3 toward -90); a kick that fits only so
+  # is refused, and the player walks first.
   min_follow_through_m: 0.05
   # Where Table 1's striking point does not fit, these are tried (m along the face: toward the
   # toes on a side face, toward the big toe on the front, kept 1 cm from the face's ends): a
