@@ -66,8 +66,8 @@ table1_by_direction:
   # 0.1 s after the first touch (4.6 cm at that speed), the ball rolling at the foot's speed
   # by the end of it (per-step probe, 22nd session). The foot cruises b less the last ramp
   # (8.8 % of the curve's length) after contact: 6.1 cm with 7 cm, 4.3 with 5. With 5 cm the
-  # push ended in that ramp, so a contact a few milliseconds later made a slower ball. (Kicks
-  # between 45 and 90 deg take b in between: 5.7 cm at 60.) The six side cells
+  # push ran into that ramp, where a later contact meets a slowing foot. (Kicks between 45
+  # and 90 deg take b in between: 5.7 cm at 60.) The six side cells
   # spread 30 to 59 mm per axis on seed 0 and 31 to 83 on seed 1 with 5 cm (bench kick),
   # 34 to 60 and 34 to 81 with 7 cm (bench kick's jobs), the worst a mix of standing and
   # walked kicks (#1 toward +90) and of curves shortened to 3.5 cm (#3 toward -90), and 34

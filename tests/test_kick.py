@@ -464,8 +464,7 @@ def test_a_shortened_curve_keeps_its_follow_through_and_foot_speed(lean, spec):
     assert kept.b == t1.b  # the follow-through is kept: the foot pushes the ball through it
     assert (kept.a + kept.b) / kept.duration_s == pytest.approx((t1.a + t1.b) / t1.duration_s)
     scales = spec.planning.run_scales
-    # The forward kick's b is the shortest follow-through allowed (the push's length): no
-    # length shortens it. The side kick's is longer, and is shortened only after every
+    # The forward kick's b is the shortest follow-through allowed: no length shortens it. The side kick's is longer, and is shortened only after every
     # run-up has been tried with all of it.
     assert t1.b == spec.planning.min_follow_through_m
     assert [(scale, kept) for scale, kept, _ in planner._curve_lengths(t1)] == [
@@ -1087,9 +1086,9 @@ def _hip_yaw_pitch_steps(planner, spec, posture, plan, phase, windowed: bool,
 
 def _cross_kick(lean, spec):
     """A demanding cross kick: toward +60 deg, the ball 16 cm ahead of the kicking foot and 6
-    cm toward the support foot. The planner refuses it with the configured Table 1 (it would
-    need a follow-through below min_follow_through_m); here Table 1's own b is set to 3.5 cm,
-    which the planner keeps, and the whole run-up then fits. (Its Kick phase keeps the 60 deg
+    cm toward the support foot. The planner refuses it with the configured Table 1 (b 5.7 cm
+    at 60 deg, shortened to 5 cm at the least); here Table 1's own b is set to 3.5 cm, which
+    the planner keeps, and the whole run-up then fits. (Its Kick phase keeps the 60 deg
     duration, so the foot is slower than in a planned kick; these tests are about the Raise's
     and the Return's postures.)"""
     planner, posture, home = lean
@@ -1351,4 +1350,3 @@ def test_where_no_run_up_fits_with_the_whole_follow_through_it_is_shortened_too(
     assert not isinstance(plan, Refusal), plan
     assert spec.planning.min_follow_through_m <= plan.table1.b < t1.b and plan.table1.a < t1.a
     assert any("follow-through" in note and "kept" not in note for note in plan.notes)
-
