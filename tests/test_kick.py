@@ -1343,10 +1343,8 @@ def test_where_no_run_up_fits_with_the_whole_follow_through_it_is_shortened_too(
     toward the support foot, has no feasible curve with its 7 cm follow-through at any
     run-up: it is planned with the follow-through shortened too (to 52.5 mm, with 75 % of
     the run-up)."""
-    planner, posture, home = lean
-    ball = np.array([home[0, 3] + 0.15, home[1, 3] + 0.107, BALL_RADIUS])
+    home = lean[2]
+    plan = _plan_at(lean, spec, (home[0, 3] + 0.15, home[1, 3] + 0.107), 90.0)[2]
     t1 = table1_for(spec, 90.0)
-    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(90.0), t1)
-    assert not isinstance(plan, Refusal), plan
     assert spec.planning.min_follow_through_m <= plan.table1.b < t1.b and plan.table1.a < t1.a
     assert any("follow-through" in note and "kept" not in note for note in plan.notes)
