@@ -464,8 +464,9 @@ def test_a_shortened_curve_keeps_its_follow_through_and_foot_speed(lean, spec):
     assert kept.b == t1.b  # the follow-through is kept: the foot pushes the ball through it
     assert (kept.a + kept.b) / kept.duration_s == pytest.approx((t1.a + t1.b) / t1.duration_s)
     scales = spec.planning.run_scales
-    # The forward kick's b is the shortest follow-through allowed: no length shortens it. The side kick's is longer, and is shortened only after every
-    # run-up has been tried with all of it.
+    # The forward kick's b is the shortest follow-through allowed: no length shortens it.
+    # The side kick's is longer, and is shortened only after every run-up has been tried
+    # with all of it.
     assert t1.b == spec.planning.min_follow_through_m
     assert [(scale, kept) for scale, kept, _ in planner._curve_lengths(t1)] == [
         (scale, True) for scale in scales]
@@ -479,10 +480,9 @@ def test_a_shortened_curve_keeps_its_follow_through_and_foot_speed(lean, spec):
     # no length goes below min_follow_through_m: a kick that fits only so is refused
     assert min(t.b for table in (t1, side) for _, _, t in planner._curve_lengths(table)) \
         == pytest.approx(spec.planning.min_follow_through_m)
-    t1 = side
-    speed = (t1.a + t1.b) / t1.duration_s
+    speed = (side.a + side.b) / side.duration_s
     assert (short.a + short.b) / short.duration_s == pytest.approx(speed) or \
-        short.duration_s == pytest.approx(min(t1.duration_s, spec.planning.min_kick_duration_s))
+        short.duration_s == pytest.approx(min(side.duration_s, spec.planning.min_kick_duration_s))
 
 
 def test_bench_kick_trials_use_the_trial_settings_of_the_given_bench_config(tmp_path):
@@ -520,11 +520,14 @@ def test_changed_kick_parameter_files_load_as_written_and_are_removed_after_use(
     assert not any(path.exists() for path in paths) and not paths[0].parent.exists()
 
 
-def _plan_at(lean, spec, ball_s, direction_deg, distance_m=None):
+def _plan_at(lean, spec, ball_s, direction_deg, distance_m=None, table1=None):
+    """A plan (which must not be refused) for the ball at `ball_s` (S, m) toward
+    `direction_deg`, with Table 1 as configured for it unless `table1` is given."""
     planner, posture, home = lean
+    if table1 is None:
+        table1 = table1_for(spec, direction_deg, distance_m)
     plan = planner.plan("left", posture.pelvis, home, posture.joints,
-                        np.array([*ball_s, BALL_RADIUS]), math.radians(direction_deg),
-                        table1_for(spec, direction_deg, distance_m))
+                        np.array([*ball_s, BALL_RADIUS]), math.radians(direction_deg), table1)
     assert not isinstance(plan, Refusal), plan
     return planner, posture, plan
 
@@ -1091,13 +1094,9 @@ def _cross_kick(lean, spec):
     the planner keeps, and the whole run-up then fits. (Its Kick phase keeps the 60 deg
     duration, so the foot is slower than in a planned kick; these tests are about the Raise's
     and the Return's postures.)"""
-    planner, posture, home = lean
-    ball = np.array([home[0, 3] + 0.16, home[1, 3] + 0.06, BALL_RADIUS])
+    home = lean[2]
     short = table1_for(spec, 60.0).model_copy(update={"b": 0.035})
-    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(60.0),
-                        short)
-    assert not isinstance(plan, Refusal), plan
-    return plan
+    return _plan_at(lean, spec, (home[0, 3] + 0.16, home[1, 3] + 0.06), 60.0, table1=short)[2]
 
 
 def test_the_executed_hip_yaw_pitch_changes_its_speed_no_faster_than_allowed(lean, spec):
