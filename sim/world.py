@@ -36,6 +36,15 @@ class ContactWatch:
     last_time_s: float | None = None
 
 
+def touching(body_a: int, body_b: int, client: int) -> bool:
+    """Whether bodies a and b pushed on each other in the last physics step. Bullet also
+    reports contact points of bodies that are near but apart (within its contact breaking
+    threshold, with no force); those are no touch: a walking foot that passed 1 mm from the
+    ball counted as the kick's contact (bench kick) and as a touch for the referee."""
+    return any(point[9] > 0.0 for point in pb.getContactPoints(body_a, body_b,
+                                                               physicsClientId=client))
+
+
 class SimWorld:
     """One PyBullet client holding the pitch, the ball and the robots."""
 
@@ -175,7 +184,7 @@ class SimWorld:
 
     def watch_contact(self, body_a: int, body_b: int) -> "ContactWatch":
         """Record the first and the last physics step at which bodies a and b touch (ground
-        truth)."""
+        truth; :func:`touching`)."""
         watch = ContactWatch(body_a, body_b)
         self._watches.append(watch)
         return watch
@@ -190,7 +199,7 @@ class SimWorld:
             for robot in self.robots:
                 robot.sample_gyro()
             for watch in self._watches:
-                if pb.getContactPoints(watch.body_a, watch.body_b, physicsClientId=self.client):
+                if touching(watch.body_a, watch.body_b, self.client):
                     watch.last_time_s = self.time_s + (k + 1) * dt
                     if watch.first_time_s is None:
                         watch.first_time_s = watch.last_time_s

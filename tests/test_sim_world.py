@@ -121,6 +121,28 @@ def test_a_contact_watch_records_the_first_and_the_last_touch(world):
     assert watch.last_time_s == pytest.approx(touching_until)
 
 
+def test_a_contact_watch_does_not_count_a_near_miss_as_a_touch(world):
+    """Bullet reports contact points of bodies within a few millimetres of each other, with
+    no force: a ball resting 1 mm from a wall is not touching it; rolled into it, it is."""
+    import pybullet as pb
+
+    c, r = world.client, world.sim.ball.radius
+    half = 0.05
+    wall = pb.createMultiBody(0.0, pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[half] * 3,
+                                                           physicsClientId=c),
+                              -1, [r + 0.001 + half, 0.0, half], physicsClientId=c)
+    world.place_ball((0.0, 0.0))
+    watch = world.watch_contact(world.ball_id, wall)
+    for _ in range(10):
+        world.step_cycle()
+    assert pb.getContactPoints(world.ball_id, wall, physicsClientId=c)  # Bullet sees it near
+    assert watch.first_time_s is None
+    world.place_ball(tuple(world.ball_position()[:2]), (0.3, 0.0))
+    for _ in range(10):
+        world.step_cycle()
+    assert watch.first_time_s is not None
+
+
 def _ball_speed_after_a_push(world, gap_m: float, foot_speed: float = 1.0) -> float:
     """The ball's top speed after a 0.3 kg box driven at foot_speed (m/s) meets it, the box
     starting gap_m behind the ball's surface (a kicking foot, without the robot)."""
