@@ -75,6 +75,7 @@ class KeyframeKickOnce(KickDecision):
                                 self.kick_foot)
         if error is None:
             behaviors.request("keyframe_kick", foot=self.kick_foot)
+            self.kick_request_s = world.time_s
             self._state = "kick"
             return
         if self.approaches >= self.spec.approach.max_attempts:

@@ -30,6 +30,9 @@ class KickDecision:
     settle_s: float
     max_ball_sigma_m: float  # decide once the ball estimate is this certain
     kick_time_s: float | None = None  # when the kick was decided (agent time)
+    # when the kick behavior that was played was last asked for (agent time): after the
+    # walks its first request led to, if any
+    kick_request_s: float | None = None
     finished: bool = False  # the kick is over: done, or given up
     turned_rad: float = 0.0  # the robot's heading change since the decision (IMU)
     _seen_since: float | None = field(default=None, repr=False)
@@ -143,6 +146,7 @@ class KickOnce(KickDecision):
         behaviors.request("kick", **arguments)
         if self.kick_time_s is None:
             self.kick_time_s = world.time_s
+        self.kick_request_s = world.time_s
         self._state = "kick"
 
     def _after_kick(self, world: WorldModel, behaviors: BehaviorManager) -> None:

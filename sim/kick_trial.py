@@ -136,6 +136,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         recorder = Recorder(trial.record, world, 25.0, (640, 360))
         recorder.close_up(ball_world)
     contact = world.watch_contact(world.ball_id, robot.id)
+    touches = []  # world times (s) of the cycles in which the robot touched the ball
     rest_since, kicked_at, estimate_error = None, None, None
     exit_speed = ExitSpeed(t.exit_speed_after_s)
     trace_rows, soles = [], []
@@ -149,6 +150,9 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         if trial.kicker == "omni":
             soles.append(_sole_poses(world.time_s, robot))
         simulation.step()
+        if contact.first_time_s is not None:
+            touches.append(contact.first_time_s)
+            contact.first_time_s = None  # re-armed: the first touch of the next cycle
         if recorder is not None:
             recorder.maybe_capture()
         if decision.kick_time_s is not None and kicked_at is None:
@@ -168,13 +172,14 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     kick = agent.behaviors.behaviors["kick"]
     rest_robot = to_world.T @ (world.ball_position()[:2] - start_xy)
     moved = rest_robot - np.asarray(trial.ball_xy, float)
-    contact_time = (None if contact.first_time_s is None or kicked_at is None
-                    else contact.first_time_s - kicked_at)
+    contact_time, touched_before = kick_contact(touches, kicked_at, decision.kick_request_s,
+                                                world.sim.physics.cycle_s)
     outcome = _omni_outcome(kick, decision) if trial.kicker == "omni" else _keyframe_outcome(decision)
     result = _result(trial, outcome, rest_robot, moved, contact_time, player.falls > 0,
                      kicked_at, t.min_direction_distance_m)
     result["rest_time_s"] = (None if rest_since is None or kicked_at is None
                              else round(rest_since - kicked_at, 3))
+    result["touches_before_kick"] = touched_before
     result["ball_estimate_error_m"] = estimate_error
     result["ball_exit_speed_mps"] = None if exit_speed.mps is None else round(exit_speed.mps, 4)
     if trial.kicker == "omni":
@@ -188,6 +193,22 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         result["phases"] = [(round(t, 3), name) for t, name in kick.log.phases]
     simulation.close()
     return result
+
+
+def kick_contact(touches: list[float], decided_s: float | None, request_s: float | None,
+                 cycle_s: float) -> tuple[float | None, int]:
+    """(seconds from the kick's decision at `decided_s` to the first touch of the ball by the
+    kick played, which was asked for at `request_s`; how many touches came before it).
+    `touches` are the world times (s) of the cycles in which the robot touched the ball;
+    touches in consecutive cycles are one. A walk to a ball spot may brush the ball before
+    the kick (its first step, 1.26 s after the decision, in 3 of bench kick's 74 walked
+    kicks on seed 0): that is not the kick's contact."""
+    if decided_s is None or request_s is None:
+        return None, 0
+    before = [t for t in touches if t < request_s]
+    separate = sum(1 for k, t in enumerate(before) if k == 0 or t - before[k - 1] > 1.5 * cycle_s)
+    after = [t for t in touches if t >= request_s]
+    return (after[0] - decided_s if after else None), separate
 
 
 def _estimate_error(agent, robot, world) -> float | None:

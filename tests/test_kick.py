@@ -1304,6 +1304,42 @@ def test_a_bench_kick_cell_counts_kicks_and_gives_the_rest_points_and_exit_speed
     assert row["mean_distance_m"] == pytest.approx(1.05)
 
 
+def test_the_kick_contact_is_the_first_touch_of_the_kick_played_not_a_walks_brush():
+    """kick_contact (sim/kick_trial.py): touches before the kick played was asked for (a walk's
+    step brushing the ball) are counted, touches in consecutive cycles as one, and the contact
+    time runs from the decision to the kick's own first touch."""
+    from sim.kick_trial import kick_contact
+
+    cycle = 0.02
+    touches = [1.26, 1.28, 2.0, 4.64, 4.66, 4.70]  # a brush over two cycles, another, the kick
+    assert kick_contact(touches, 0.0, 3.5, cycle) == (pytest.approx(4.64), 2)
+    assert kick_contact(touches, 1.0, 1.0, cycle) == (pytest.approx(0.26), 0)  # no walk
+    assert kick_contact([1.26], 0.0, 3.5, cycle) == (None, 1)  # the kick never touched it
+    assert kick_contact(touches, None, None, cycle) == (None, 0)  # no kick decided
+
+
+def test_bench_kick_gives_the_standing_kicks_contact_times_and_counts_brushes():
+    """summarise (sim/benchmarks/kick.py): the contact times of the kicks made without a walk
+    first, and the trials whose robot touched the ball before its kick."""
+    from configs import CONFIG_DIR, load
+    from configs.bench_schema import KickBenchSpec
+    from sim.benchmarks.kick import summarise
+
+    spec = load(KickBenchSpec, CONFIG_DIR / "kick_bench.yaml")
+
+    def trial(position, contact_s, walks=0, brushes=0):
+        return {"position": position, "direction_deg": 0.0, "kicked": True, "distance_m": 1.0,
+                "ball_start_m": [0.15, -0.05], "ball_rest_m": [1.15, -0.05],
+                "contact_time_s": contact_s, "fell": False, "reason": None, "foot": "right",
+                "reposition": {"walks": walks, "walk_m": 0.05 * walks},
+                "touches_before_kick": brushes}
+
+    results = [trial("pos1", 1.3), trial("pos2", 1.2), trial("pos3", 4.6, walks=1, brushes=1)]
+    summary = summarise(results, spec.model_copy(update={"directions_deg": [0.0]}))["summary"]
+    assert summary["standing_contact_time_s"] == [1.2, 1.3]
+    assert summary["trials_touched_before_kick"] == 1
+
+
 def test_where_the_shortest_kick_phase_binds_the_faster_curve_lengths_go_first(lean, spec):
     """With the Kick phase at min_kick_duration_s, a shorter curve is a slower foot: the
     lengths are tried longest first there, and a length that repeats a curve is dropped."""

@@ -83,7 +83,9 @@ def cell_summary(results: list[dict], min_distance: float) -> dict:
            "refusals": sorted({r["reason"] for r in results if r["reason"]}),
            "feet": dict(Counter(r["foot"] for r in kicked)),
            # kicks done only after a walk to a ball spot (behaviors/kick/reposition.py)
-           "walked_trials": sum(r.get("reposition", {}).get("walks", 0) > 0 for r in kicked)}
+           "walked_trials": sum(r.get("reposition", {}).get("walks", 0) > 0 for r in kicked),
+           # kicks whose robot touched the ball before the kick (a walk's step brushing it)
+           "touched_before_kick_trials": sum(r.get("touches_before_kick", 0) > 0 for r in kicked)}
     if kicked:
         rest = 1000.0 * np.array([np.subtract(r["ball_rest_m"], r["ball_start_m"]) for r in kicked])
         mean = rest.mean(axis=0)
@@ -104,6 +106,13 @@ def cell_summary(results: list[dict], min_distance: float) -> dict:
     if turns:  # the support sole's turn on the ground, Lean to the Kick's end (sim/kick_trial.py)
         row["max_support_slip_deg"] = round(float(max(turns)), 2)
     return row
+
+
+def standing_contact_times(results: list[dict]) -> list[float] | None:
+    """[min, max] of contact_time_s over the kicks made without a walk first (s), or None."""
+    times = [r["contact_time_s"] for r in results if r["kicked"] and r["contact_time_s"] is not None
+             and r.get("reposition", {}).get("walks", 0) == 0]
+    return [round(float(min(times)), 3), round(float(max(times)), 3)] if times else None
 
 
 def slip_summary(results: list[dict]) -> dict:
@@ -140,6 +149,9 @@ def summarise(results: list[dict], spec: KickBenchSpec) -> dict:
         "max_std_mm": (round(float(max(max(c["std_mm"]) for c in kicked)), 1) if kicked else None),
         "max_contact_time_s": (round(float(max(c["mean_contact_time_s"] for c in kicked)), 3)
                                if kicked else None),
+        # the kicks made from where the robot stood (no walk first): fastest and slowest
+        "standing_contact_time_s": standing_contact_times(results),
+        "trials_touched_before_kick": sum(r.get("touches_before_kick", 0) > 0 for r in results),
     }
     summary.update(slip_summary(results))
     return {"summary": summary, "cells": cells}
