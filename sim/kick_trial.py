@@ -136,7 +136,8 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         recorder = Recorder(trial.record, world, 25.0, (640, 360))
         recorder.close_up(ball_world)
     contact = world.watch_contact(world.ball_id, robot.id)
-    touches = []  # world times (s) of the cycles in which the robot touched the ball
+    touches = []  # (cycle, world time s of its first touch, links that touched) for each
+                  # cycle in which the robot touched the ball
     rest_since, kicked_at, estimate_error = None, None, None
     exit_speed = ExitSpeed(t.exit_speed_after_s)
     trace_rows, soles = [], []
@@ -151,7 +152,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
             soles.append(_sole_poses(world.time_s, robot))
         simulation.step()
         if contact.first_time_s is not None:
-            touches.append(contact.first_time_s)
+            touches.append((simulation.cycle, contact.first_time_s, set(contact.links_b)))
             contact.first_time_s = None  # re-armed: the first touch of the next cycle
         if recorder is not None:
             recorder.maybe_capture()
@@ -173,7 +174,8 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     rest_robot = to_world.T @ (world.ball_position()[:2] - start_xy)
     moved = rest_robot - np.asarray(trial.ball_xy, float)
     contact_time, touched_before = kick_contact(touches, kicked_at, decision.kick_request_s,
-                                                world.sim.physics.cycle_s)
+                                                _kicking_leg_links(robot, trial.kicker, kick,
+                                                                   decision))
     outcome = _omni_outcome(kick, decision) if trial.kicker == "omni" else _keyframe_outcome(decision)
     result = _result(trial, outcome, rest_robot, moved, contact_time, player.falls > 0,
                      kicked_at, t.min_direction_distance_m)
@@ -195,20 +197,52 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     return result
 
 
-def kick_contact(touches: list[float], decided_s: float | None, request_s: float | None,
-                 cycle_s: float) -> tuple[float | None, int]:
-    """(seconds from the kick's decision at `decided_s` to the first touch of the ball by the
-    kick played, which was asked for at `request_s`; how many touches came before it).
-    `touches` are the world times (s) of the cycles in which the robot touched the ball;
-    touches in consecutive cycles are one. A walk to a ball spot may brush the ball before
-    the kick (its first step, 1.26 s after the decision, in 3 of bench kick's 74 walked
-    kicks on seed 0): that is not the kick's contact."""
+def kick_contact(touches: list[tuple[int, float, set[int]]], decided_s: float | None,
+                 request_s: float | None, kicking_links: set[int] | None
+                 ) -> tuple[float | None, int]:
+    """(seconds from the kick's decision at `decided_s` to the kick's first touch of the ball;
+    how many touches came before the kick played was asked for at `request_s`).
+
+    `touches` holds, for each cycle in which the robot touched the ball, the cycle's index,
+    the world time (s) of its first touch and the robot's links that touched; touches in
+    consecutive cycles are one. The kick's touch is the first one that begins after the
+    request (a touch's physics steps follow the cycle that asked) with a link of the kicking
+    leg (`kicking_links`; None: any link). A walk to a ball spot may brush the ball before
+    the kick (its first swing foot, lifting, moves 1.4 cm forward: 3 of bench kick's 74
+    walked kicks on seed 0): that is not the kick's contact, nor a ball rolling into the
+    support leg."""
     if decided_s is None or request_s is None:
         return None, 0
-    before = [t for t in touches if t < request_s]
-    separate = sum(1 for k, t in enumerate(before) if k == 0 or t - before[k - 1] > 1.5 * cycle_s)
-    after = [t for t in touches if t >= request_s]
-    return (after[0] - decided_s if after else None), separate
+    episodes: list[list[tuple[int, float, set[int]]]] = []
+    for touch in touches:
+        if episodes and touch[0] == episodes[-1][-1][0] + 1:
+            episodes[-1].append(touch)
+        else:
+            episodes.append([touch])
+    before = sum(1 for episode in episodes if episode[0][1] <= request_s)
+    for episode in episodes:
+        if episode[0][1] <= request_s:
+            continue
+        for _, time_s, links in episode:
+            if kicking_links is None or links & kicking_links:
+                return time_s - decided_s, before
+    return None, before
+
+
+KICKING_LEG_LINKS = {  # the URDF's links of each leg, hip to sole (sim/nao_urdf.py)
+    "left": ("LPelvis", "LHip", "LThigh", "LTibia", "LAnklePitch", "l_ankle", "l_sole"),
+    "right": ("RPelvis", "RHip", "RThigh", "RTibia", "RAnklePitch", "r_ankle", "r_sole")}
+
+
+def _kicking_leg_links(robot, kicker: str, kick, decision) -> set[int] | None:
+    """PyBullet link indices of the leg that kicked (None where the trial does not say)."""
+    if kicker == "omni":
+        foot = None if kick.log.plan is None else kick.log.plan.kick
+    else:
+        foot = decision.kick_foot
+    if foot not in KICKING_LEG_LINKS:
+        return None
+    return {robot.link_index[name] for name in KICKING_LEG_LINKS[foot] if name in robot.link_index}
 
 
 def _estimate_error(agent, robot, world) -> float | None:

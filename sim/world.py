@@ -7,7 +7,7 @@ PyBullet runs in DIRECT mode (headless) unless `gui=True`. The world advances on
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pybullet as pb
@@ -27,22 +27,25 @@ MARKING_HEIGHT = 0.001
 @dataclass
 class ContactWatch:
     """When bodies a and b touched (s, world time; None: not yet): `first_time_s` the first
-    touch since the watch was armed (the referee re-arms it by setting None, sim/simulation.py),
-    `last_time_s` the latest touch."""
+    touch since the watch was armed (re-armed by setting it None: the referee's every cycle,
+    sim/simulation.py, and the kick trial's, sim/kick_trial.py), `last_time_s` the latest
+    touch."""
 
     body_a: int
     body_b: int
     first_time_s: float | None = None
     last_time_s: float | None = None
+    # body b's links (PyBullet indices, -1 the base) that touched since first_time_s was set
+    links_b: set[int] = field(default_factory=set)
 
 
-def touching(body_a: int, body_b: int, client: int) -> bool:
-    """Whether bodies a and b pushed on each other in the last physics step. Bullet also
-    reports contact points of bodies that are near but apart (within its contact breaking
-    threshold, with no force); those are no touch: a walking foot that passed 1 mm from the
-    ball counted as the kick's contact (bench kick) and as a touch for the referee."""
-    return any(point[9] > 0.0 for point in pb.getContactPoints(body_a, body_b,
-                                                               physicsClientId=client))
+def touching_links(body_a: int, body_b: int, client: int) -> set[int]:
+    """Body b's links that pushed on body a in the last physics step (empty: no touch). Bullet
+    also reports contact points of bodies that are near but apart (within its contact
+    breaking threshold, with no force); those are no touch: a walking foot that passed 1 mm
+    from the ball counted as the kick's contact (bench kick) and as a touch for the referee."""
+    return {point[4] for point in pb.getContactPoints(body_a, body_b, physicsClientId=client)
+            if point[9] > 0.0}
 
 
 class SimWorld:
@@ -184,7 +187,7 @@ class SimWorld:
 
     def watch_contact(self, body_a: int, body_b: int) -> "ContactWatch":
         """Record the first and the last physics step at which bodies a and b touch (ground
-        truth; :func:`touching`)."""
+        truth; :func:`touching_links`)."""
         watch = ContactWatch(body_a, body_b)
         self._watches.append(watch)
         return watch
@@ -199,10 +202,13 @@ class SimWorld:
             for robot in self.robots:
                 robot.sample_gyro()
             for watch in self._watches:
-                if touching(watch.body_a, watch.body_b, self.client):
+                links = touching_links(watch.body_a, watch.body_b, self.client)
+                if links:
                     watch.last_time_s = self.time_s + (k + 1) * dt
                     if watch.first_time_s is None:
                         watch.first_time_s = watch.last_time_s
+                        watch.links_b = set()
+                    watch.links_b |= links
         self.time_s += self.sim.physics.cycle_s
 
     def close(self) -> None:

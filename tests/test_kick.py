@@ -1305,17 +1305,27 @@ def test_a_bench_kick_cell_counts_kicks_and_gives_the_rest_points_and_exit_speed
 
 
 def test_the_kick_contact_is_the_first_touch_of_the_kick_played_not_a_walks_brush():
-    """kick_contact (sim/kick_trial.py): touches before the kick played was asked for (a walk's
-    step brushing the ball) are counted, touches in consecutive cycles as one, and the contact
-    time runs from the decision to the kick's own first touch."""
+    """kick_contact (sim/kick_trial.py): touches in consecutive cycles are one; those that
+    begin by the kick's request (a walk's step brushing the ball) are counted apart; the
+    contact time runs from the decision to the first touch that begins after the request
+    with a link of the kicking leg."""
     from sim.kick_trial import kick_contact
 
-    cycle = 0.02
-    touches = [1.26, 1.28, 2.0, 4.64, 4.66, 4.70]  # a brush over two cycles, another, the kick
-    assert kick_contact(touches, 0.0, 3.5, cycle) == (pytest.approx(4.64), 2)
-    assert kick_contact(touches, 1.0, 1.0, cycle) == (pytest.approx(0.26), 0)  # no walk
-    assert kick_contact([1.26], 0.0, 3.5, cycle) == (None, 1)  # the kick never touched it
-    assert kick_contact(touches, None, None, cycle) == (None, 0)  # no kick decided
+    leg, other = {7}, {3}
+    touches = [(63, 1.245, other), (64, 1.28, other),  # a brush over two cycles: one touch
+               (100, 2.0, other),                      # another
+               (232, 4.645, leg), (233, 4.66, leg)]    # the kick
+    assert kick_contact(touches, 0.0, 3.5, leg) == (pytest.approx(4.645), 2)
+    assert kick_contact(touches, 1.0, 1.0, leg) == (pytest.approx(3.645), 0)  # no walk
+    assert kick_contact(touches[:3], 0.0, 3.5, leg) == (None, 2)  # the kick never touched it
+    assert kick_contact(touches, None, None, leg) == (None, 0)  # no kick decided
+    # a touch in the request's cycle's last physics step is timed at the request: before it
+    assert kick_contact([(50, 1.0, leg), (60, 1.3, leg)], 0.5, 1.0, leg) == (pytest.approx(0.8), 1)
+    # a touch under way at the request is not the kick's, even where it goes on after it
+    assert kick_contact([(50, 1.0, leg), (51, 1.005, leg)], 0.5, 1.0, leg) == (None, 1)
+    # a ball rolling into the support leg after the request is not the kick's touch
+    assert kick_contact([(70, 1.4, other), (90, 1.8, leg)], 1.0, 1.0, leg) == (pytest.approx(0.8), 0)
+    assert kick_contact([(70, 1.4, other)], 1.0, 1.0, None) == (pytest.approx(0.4), 0)
 
 
 def test_bench_kick_gives_the_standing_kicks_contact_times_and_counts_brushes():
@@ -1335,9 +1345,11 @@ def test_bench_kick_gives_the_standing_kicks_contact_times_and_counts_brushes():
                 "touches_before_kick": brushes}
 
     results = [trial("pos1", 1.3), trial("pos2", 1.2), trial("pos3", 4.6, walks=1, brushes=1)]
-    summary = summarise(results, spec.model_copy(update={"directions_deg": [0.0]}))["summary"]
-    assert summary["standing_contact_time_s"] == [1.2, 1.3]
-    assert summary["trials_touched_before_kick"] == 1
+    out = summarise(results, spec.model_copy(update={"directions_deg": [0.0]}))
+    assert out["summary"]["standing_contact_time_s"] == [1.2, 1.3]
+    assert out["summary"]["trials_touched_before_kick"] == 1
+    assert [out["cells"][p]["0"]["touched_before_kick_trials"] for p in ("pos1", "pos2", "pos3")] \
+        == [0, 0, 1]
 
 
 def test_where_the_shortest_kick_phase_binds_the_faster_curve_lengths_go_first(lean, spec):

@@ -73,11 +73,17 @@ def run_job(job: dict) -> dict:
     return result
 
 
+def kicked_trials(results: list[dict], min_distance: float) -> list[dict]:
+    """The trials that count as kicked: the kick touched the ball and it moved at least
+    `min_distance` m."""
+    return [r for r in results if r["kicked"] and r["distance_m"] >= min_distance]
+
+
 def cell_summary(results: list[dict], min_distance: float) -> dict:
     """The paper's per-cell figures from the trials of one position and direction (a trial
     counts as kicked when the ball moved at least `min_distance` m)."""
     direction = results[0]["direction_deg"]
-    kicked = [r for r in results if r["kicked"] and r["distance_m"] >= min_distance]
+    kicked = kicked_trials(results, min_distance)
     row = {"direction_deg": direction, "trials": len(results), "kicked_trials": len(kicked),
            "falls": sum(r["fell"] for r in results),
            "refusals": sorted({r["reason"] for r in results if r["reason"]}),
@@ -109,8 +115,9 @@ def cell_summary(results: list[dict], min_distance: float) -> dict:
 
 
 def standing_contact_times(results: list[dict]) -> list[float] | None:
-    """[min, max] of contact_time_s over the kicks made without a walk first (s), or None."""
-    times = [r["contact_time_s"] for r in results if r["kicked"] and r["contact_time_s"] is not None
+    """[min, max] of contact_time_s over the kicked trials made without a walk first (s), or
+    None."""
+    times = [r["contact_time_s"] for r in results if r["contact_time_s"] is not None
              and r.get("reposition", {}).get("walks", 0) == 0]
     return [round(float(min(times)), 3), round(float(max(times)), 3)] if times else None
 
@@ -136,6 +143,7 @@ def summarise(results: list[dict], spec: KickBenchSpec) -> dict:
             cells.setdefault(name, {})[f"{direction:g}"] = cell_summary(
                 trials, spec.trial.min_kick_distance_m)
     kicked = [c for row in cells.values() for c in row.values() if c["kicked_trials"] == c["trials"]]
+    made = kicked_trials(results, spec.trial.min_kick_distance_m)
     errors = [abs(c["error_deg"]) for c in kicked]
     summary = {
         "cells_kicked": len(kicked), "cells_total": sum(len(r) for r in cells.values()),
@@ -149,9 +157,11 @@ def summarise(results: list[dict], spec: KickBenchSpec) -> dict:
         "max_std_mm": (round(float(max(max(c["std_mm"]) for c in kicked)), 1) if kicked else None),
         "max_contact_time_s": (round(float(max(c["mean_contact_time_s"] for c in kicked)), 3)
                                if kicked else None),
-        # the kicks made from where the robot stood (no walk first): fastest and slowest
-        "standing_contact_time_s": standing_contact_times(results),
-        "trials_touched_before_kick": sum(r.get("touches_before_kick", 0) > 0 for r in results),
+        # over the kicked trials, as the cells count them: the contact times of the kicks
+        # made from where the robot stood (no walk first), fastest and slowest, and the
+        # trials whose robot touched the ball before its kick
+        "standing_contact_time_s": standing_contact_times(made),
+        "trials_touched_before_kick": sum(r.get("touches_before_kick", 0) > 0 for r in made),
     }
     summary.update(slip_summary(results))
     return {"summary": summary, "cells": cells}
