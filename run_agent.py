@@ -12,11 +12,20 @@ import argparse
 import importlib
 import logging
 import pkgutil
+import re
 import sys
 
 
 class OneLineErrorParser(argparse.ArgumentParser):
-    """argparse, but a usage error is one line naming what was wrong (exit status 2)."""
+    """argparse, but a usage error is one line naming what was wrong (exit status 2), and a
+    value such as ``-0.15,0`` (``--ball-velocity``, ``--ball``, ``--target``) is a value: to
+    argparse only ``-2`` or ``-0.15`` looks like a negative number, and ``--ball-velocity
+    -0.15,0`` failed with "expected one argument"."""
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        # argparse's own pattern (an attribute every version since 3.2 reads), with lists
+        self._negative_number_matcher = re.compile(r"^-\d+$|^-\d*\.\d+$|^-\d*\.?\d+(,-?\d*\.?\d+)+$")
 
     def error(self, message: str) -> None:
         self.exit(2, f"{self.prog}: error: {message}\n")

@@ -59,6 +59,21 @@ def test_bad_input_is_one_line_and_exit_2(args, message):
     assert "Traceback" not in result.stderr
 
 
+def test_a_list_of_numbers_that_starts_negative_is_a_value():
+    """`--target -100,-55,-100` (the paper's Table 2) and `--ball-velocity -0.15,0` are values,
+    not unknown options; a word still is not."""
+    from run_agent import build_parser
+
+    parser = build_parser()
+    args = parser.parse_args(["ik", "--leg", "right", "--target", "-100,-55,-100"])
+    assert args.target == "-100,-55,-100"
+    args = parser.parse_args(["kick", "--ball", "-.05,0.2", "--direction", "-90",
+                              "--ball-velocity", "-0.15,0"])
+    assert (args.ball, args.direction, args.ball_velocity) == ("-.05,0.2", "-90", "-0.15,0")
+    result = run("kick", "--ball", "0.2,0", "--direction", "-x")
+    assert result.returncode == 2 and "--direction" in result.stderr
+
+
 def test_mistyped_config_key_is_named(tmp_path):
     config = tmp_path / "match.yaml"
     text = (ROOT / "configs" / "match.yaml").read_text().replace("team_size:", "team_sise:")
