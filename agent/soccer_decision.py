@@ -71,6 +71,9 @@ class KickRecord:
     finished_s: float | None = None
     kicked: bool | None = None
     dropped: str | None = None  # why the decision dropped it before the kick, if it did
+    # when the kick behavior that was played was asked for (agent time): after the walks
+    # that its first request led to, if any
+    requested_s: float | None = None
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -357,6 +360,7 @@ class SoccerDecision:
         dropped) and back to play."""
         record = self.kicks[-1]
         record.finished_s, record.kicked = world.time_s, kicked
+        record.requested_s = self._sub.kick_request_s if self._sub is not None else None
         if dropped is not None:
             record.dropped = dropped
         s = self._situation

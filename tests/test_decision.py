@@ -227,7 +227,7 @@ def test_a_pass_not_kicked_yet_is_dropped_when_an_opponent_walks_into_its_line(s
         decision.kicks.append(KickRecord(10.0, "pass", (2.0, 0.0), 2, 2.2, 0.0, "pass to #2"))
         decision._situation = situation(ball=(0.0, 0.0), opponents=[opponent], number=3)
         decision._state = "kick"
-        decision._sub = SimpleNamespace(kicking=kicking, finished=False,
+        decision._sub = SimpleNamespace(kicking=kicking, finished=False, kick_request_s=None,
                                         decide=lambda world, behaviors: None)
         requests.clear()
         decision._kicking(world, behaviors)
@@ -262,7 +262,7 @@ def test_a_fall_ends_the_kick_in_progress(spec):
         decision = SoccerDecision(spec, 3, (0.0, 0.0, 0.0))
         decision.kicks.append(KickRecord(10.0, "shot", (4.5, 0.0), None, 2.8, 0.0, "shot"))
         decision._state, decision.intention = "kick", "kick"
-        decision._sub = SimpleNamespace(kicking=kicking)
+        decision._sub = SimpleNamespace(kicking=kicking, kick_request_s=15.0 if kicking else None)
         guard = FallGuard(decision)
         guard.detector = SimpleNamespace(update=lambda world: None, falling=True)
         guard.decide(world, behaviors)
@@ -271,6 +271,7 @@ def test_a_fall_ends_the_kick_in_progress(spec):
         assert decision.intention == "none"  # teammates are not told to wait for a pass
         assert record.finished_s == 20.0 and record.kicked is played
         assert (record.dropped == "the player fell") is not played
+        assert record.requested_s == (15.0 if kicking else None)  # when the kick was asked for
 
 
 def test_players_walk_clear_of_the_other_robots_they_see(spec, monkeypatch):

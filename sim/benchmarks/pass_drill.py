@@ -19,6 +19,7 @@ from configs import load, preset_path
 from configs.schema import FieldSpec, MatchSpec, SimSpec
 from configs.soccer_schema import SoccerSpec
 from sim.commands.common import add_common, positive_int, write_json
+from sim.kick_trial import kick_contact
 from sim.parallel import run_many
 
 KICKERS = ("omni", "keyframe")
@@ -76,8 +77,12 @@ def run_pass_trial(trial: PassTrial) -> dict:
     judge = PlayJudge(match_spec.pass_success_m, match_spec.pass_watch_s, match_spec.rolling_mps)
     robot = simulation.players[0].robot
     contact = simulation.world.watch_contact(simulation.world.ball_id, robot.id)
+    touches = []  # (cycle, time s, links) of the cycles in which the passer touched the ball
     while simulation.world.time_s < drill.timeout_s and not _trial_over(passer, judge):
         simulation.step()
+        if contact.first_time_s is not None:
+            touches.append((simulation.cycle, contact.first_time_s, set(contact.links_b)))
+            contact.first_time_s = None
         judge.update(simulation)
     played = [k for k in passer.kicks if k.kicked]
     first = played[0] if played else (passer.kicks[0] if passer.kicks else None)
@@ -88,7 +93,11 @@ def run_pass_trial(trial: PassTrial) -> dict:
               "passed": bool(judge.attempted), "completed": completed,
               "attempts": len(passer.kicks),
               "nearest_m": (round(judge.attempted[0].nearest_m, 3) if judge.attempted else None),
-              "time_to_kick_s": contact.first_time_s, "fell": simulation.players[0].falls > 0}
+              # from the trial's start to the first touch by the kick played (a touch by the
+              # walk to the ball before it does not count; sim/kick_trial.py kick_contact)
+              "time_to_kick_s": (kick_contact(touches, 0.0, played[0].requested_s, None)[0]
+                                 if played else None),
+              "fell": simulation.players[0].falls > 0}
     simulation.close()
     return result
 
