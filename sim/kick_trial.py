@@ -208,7 +208,7 @@ def kick_contact(touches: list[tuple[int, float, set[int]]], decided_s: float | 
     consecutive cycles are one. The kick's touch is the first one that begins after the
     request (a touch's physics steps follow the cycle that asked) with a link of the kicking
     leg (`kicking_links`; None: any link). A walk to a ball spot may brush the ball before
-    the kick (its first swing foot, lifting, moves 1.4 cm forward: 3 of bench kick's 74
+    the kick (its first swing foot, lifting, moves 1.5 cm forward: 3 of bench kick's 74
     walked kicks on seed 0): that is not the kick's contact, nor a ball rolling into the
     support leg."""
     if decided_s is None or request_s is None:
