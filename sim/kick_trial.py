@@ -151,9 +151,9 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
         if trial.kicker == "omni":
             soles.append(_sole_poses(world.time_s, robot))
         simulation.step()
-        if contact.first_time_s is not None:
-            touches.append((simulation.cycle, contact.first_time_s, set(contact.links_b)))
-            contact.first_time_s = None  # re-armed: the first touch of the next cycle
+        touch = contact.take()  # armed again: the next cycle's first touch
+        if touch is not None:
+            touches.append((simulation.cycle, *touch))
         if recorder is not None:
             recorder.maybe_capture()
         if decision.kick_time_s is not None and kicked_at is None:
@@ -242,7 +242,7 @@ def _kicking_leg_links(robot, kicker: str, kick, decision) -> set[int] | None:
         foot = decision.kick_foot
     if foot not in KICKING_LEG_LINKS:
         return None
-    return {robot.link_index[name] for name in KICKING_LEG_LINKS[foot] if name in robot.link_index}
+    return {robot.link_index[name] for name in KICKING_LEG_LINKS[foot]}
 
 
 def _estimate_error(agent, robot, world) -> float | None:

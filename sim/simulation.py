@@ -183,10 +183,9 @@ class Simulation:
         """Who touched the ball during the last cycle (any physics step), earliest first."""
         touched = []
         for player in self.players:
-            watch = player.ball_contact
-            if watch is not None and watch.first_time_s is not None:
-                touched.append((watch.first_time_s, player.side, player.number))
-                watch.first_time_s = None  # re-armed: the watch fires again at the next contact
+            touch = None if player.ball_contact is None else player.ball_contact.take()
+            if touch is not None:  # the watch is armed again: it fires at the next contact
+                touched.append((touch[0], player.side, player.number))
         return [(side, number) for _, side, number in sorted(touched)]
 
     def _referee_step(self) -> None:

@@ -27,8 +27,8 @@ MARKING_HEIGHT = 0.001
 @dataclass
 class ContactWatch:
     """When bodies a and b touched (s, world time; None: not yet): `first_time_s` the first
-    touch since the watch was armed (re-armed by setting it None: the referee's every cycle,
-    sim/simulation.py, and the kick trial's, sim/kick_trial.py), `last_time_s` the latest
+    touch since the watch was armed (re-armed by `take`: the referee's every cycle,
+    sim/simulation.py, and the kick trial's and pass drill's), `last_time_s` the latest
     touch."""
 
     body_a: int
@@ -37,6 +37,15 @@ class ContactWatch:
     last_time_s: float | None = None
     # body b's links (PyBullet indices, -1 the base) that touched since first_time_s was set
     links_b: set[int] = field(default_factory=set)
+
+    def take(self) -> tuple[float, set[int]] | None:
+        """(first_time_s, links_b) of the touch since the watch was last armed, or None; the
+        watch is armed again."""
+        if self.first_time_s is None:
+            return None
+        touch = (self.first_time_s, set(self.links_b))
+        self.first_time_s = None
+        return touch
 
 
 def touching_links(body_a: int, body_b: int, client: int) -> set[int]:

@@ -80,9 +80,9 @@ def run_pass_trial(trial: PassTrial) -> dict:
     touches = []  # (cycle, time s, links) of the cycles in which the passer touched the ball
     while simulation.world.time_s < drill.timeout_s and not _trial_over(passer, judge):
         simulation.step()
-        if contact.first_time_s is not None:
-            touches.append((simulation.cycle, contact.first_time_s, set(contact.links_b)))
-            contact.first_time_s = None
+        touch = contact.take()
+        if touch is not None:
+            touches.append((simulation.cycle, *touch))
         judge.update(simulation)
     played = [k for k in passer.kicks if k.kicked]
     first = played[0] if played else (passer.kicks[0] if passer.kicks else None)
