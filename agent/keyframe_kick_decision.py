@@ -76,6 +76,7 @@ class KeyframeKickOnce(KickDecision):
         if error is None:
             behaviors.request("keyframe_kick", foot=self.kick_foot)
             self.kick_request_s = world.time_s
+            self.kicked_foot = self.kick_foot
             self._state = "kick"
             return
         if self.approaches >= self.spec.approach.max_attempts:

@@ -33,6 +33,8 @@ class KickDecision:
     # when the kick behavior that was played was last asked for (agent time): after the
     # walks its first request led to, if any
     kick_request_s: float | None = None
+    # the foot ("left" or "right") of the kick behavior that was played, once it is known
+    kicked_foot: str | None = None
     finished: bool = False  # the kick is over: done, or given up
     turned_rad: float = 0.0  # the robot's heading change since the decision (IMU)
     _seen_since: float | None = field(default=None, repr=False)
@@ -153,6 +155,8 @@ class KickOnce(KickDecision):
         if behaviors.current_name != "kick":
             return  # the request is taken at the next cycle
         kick = behaviors.current
+        if kick.log.plan is not None:  # planned: its foot is the one that kicks
+            self.kicked_foot = kick.log.plan.kick
         if not kick.done():
             return
         refused = kick.log.refused

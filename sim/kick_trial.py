@@ -234,15 +234,18 @@ KICKING_LEG_LINKS = {  # the URDF's links of each leg, hip to sole (sim/nao_urdf
     "right": ("RPelvis", "RHip", "RThigh", "RTibia", "RAnklePitch", "r_ankle", "r_sole")}
 
 
-def _kicking_leg_links(robot, kicker: str, kick, decision) -> set[int] | None:
-    """PyBullet link indices of the leg that kicked (None where the trial does not say)."""
-    if kicker == "omni":
-        foot = None if kick.log.plan is None else kick.log.plan.kick
-    else:
-        foot = decision.kick_foot
+def leg_links(robot, foot: str | None) -> set[int] | None:
+    """PyBullet link indices of the `foot` side's leg, hip to sole (None for no foot)."""
     if foot not in KICKING_LEG_LINKS:
         return None
     return {robot.link_index[name] for name in KICKING_LEG_LINKS[foot]}
+
+
+def _kicking_leg_links(robot, kicker: str, kick, decision) -> set[int] | None:
+    """PyBullet link indices of the leg that kicked (None where the trial does not say)."""
+    if kicker == "omni":
+        return leg_links(robot, None if kick.log.plan is None else kick.log.plan.kick)
+    return leg_links(robot, decision.kick_foot)
 
 
 def _estimate_error(agent, robot, world) -> float | None:

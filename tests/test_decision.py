@@ -228,6 +228,7 @@ def test_a_pass_not_kicked_yet_is_dropped_when_an_opponent_walks_into_its_line(s
         decision._situation = situation(ball=(0.0, 0.0), opponents=[opponent], number=3)
         decision._state = "kick"
         decision._sub = SimpleNamespace(kicking=kicking, finished=False, kick_request_s=None,
+                                        kicked_foot=None,
                                         decide=lambda world, behaviors: None)
         requests.clear()
         decision._kicking(world, behaviors)
@@ -262,7 +263,8 @@ def test_a_fall_ends_the_kick_in_progress(spec):
         decision = SoccerDecision(spec, 3, (0.0, 0.0, 0.0))
         decision.kicks.append(KickRecord(10.0, "shot", (4.5, 0.0), None, 2.8, 0.0, "shot"))
         decision._state, decision.intention = "kick", "kick"
-        decision._sub = SimpleNamespace(kicking=kicking, kick_request_s=15.0 if kicking else None)
+        decision._sub = SimpleNamespace(kicking=kicking, kick_request_s=15.0 if kicking else None,
+                                         kicked_foot="right" if kicking else None)
         guard = FallGuard(decision)
         guard.detector = SimpleNamespace(update=lambda world: None, falling=True)
         guard.decide(world, behaviors)
@@ -272,6 +274,7 @@ def test_a_fall_ends_the_kick_in_progress(spec):
         assert record.finished_s == 20.0 and record.kicked is played
         assert (record.dropped == "the player fell") is not played
         assert record.requested_s == (15.0 if kicking else None)  # when the kick was asked for
+        assert record.foot == ("right" if kicking else None)  # the foot the kick played
 
 
 def test_players_walk_clear_of_the_other_robots_they_see(spec, monkeypatch):

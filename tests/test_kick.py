@@ -1395,3 +1395,26 @@ def test_where_no_run_up_fits_with_the_whole_follow_through_it_is_shortened_too(
     t1 = table1_for(spec, 90.0)
     assert spec.planning.min_follow_through_m <= plan.table1.b < t1.b and plan.table1.a < t1.a
     assert any("follow-through" in note and "kept" not in note for note in plan.notes)
+
+
+def test_the_kick_decision_records_the_foot_of_the_kick_played():
+    """KickOnce takes the kicking foot from the kick behavior's plan (the pass drill times its
+    kick by that leg's first touch); a refused kick has no plan and leaves it unknown."""
+    from types import SimpleNamespace
+
+    from agent.kick_decision import KickOnce
+
+    def after(plan, done):
+        decision = KickOnce(0.0, None, "auto", 0.4, 0.02)
+        decision._state = "kick"
+        kick = SimpleNamespace(log=SimpleNamespace(plan=plan, refused=None if plan else "no"),
+                               done=lambda: done)
+        behaviors = SimpleNamespace(current_name="kick", current=kick,
+                                    request=lambda name, **kw: None)
+        decision._after_kick(SimpleNamespace(), behaviors)
+        return decision
+
+    assert after(SimpleNamespace(kick="left"), done=False).kicked_foot == "left"
+    played = after(SimpleNamespace(kick="right"), done=True)
+    assert played.kicked_foot == "right" and played.finished
+    assert after(None, done=True).kicked_foot is None

@@ -19,7 +19,7 @@ from configs import load, preset_path
 from configs.schema import FieldSpec, MatchSpec, SimSpec
 from configs.soccer_schema import SoccerSpec
 from sim.commands.common import add_common, positive_int, write_json
-from sim.kick_trial import kick_contact
+from sim.kick_trial import kick_contact, leg_links
 from sim.parallel import run_many
 
 KICKERS = ("omni", "keyframe")
@@ -93,9 +93,11 @@ def run_pass_trial(trial: PassTrial) -> dict:
               "passed": bool(judge.attempted), "completed": completed,
               "attempts": len(passer.kicks),
               "nearest_m": (round(judge.attempted[0].nearest_m, 3) if judge.attempted else None),
-              # from the trial's start to the first touch by the kick played (a touch by the
-              # walk to the ball before it does not count; sim/kick_trial.py kick_contact)
-              "time_to_kick_s": (kick_contact(touches, 0.0, played[0].requested_s, None)[0]
+              # from the trial's start to the first touch by the kicking leg after the kick
+              # played was asked for (a touch by the walk to the ball before it does not
+              # count; sim/kick_trial.py kick_contact); any link's if its foot is not known
+              "time_to_kick_s": (kick_contact(touches, 0.0, played[0].requested_s,
+                                              leg_links(robot, played[0].foot))[0]
                                  if played else None),
               "fell": simulation.players[0].falls > 0}
     simulation.close()
