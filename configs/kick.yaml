@@ -297,23 +297,16 @@ reposition:
   enabled: true
   ball_spots:
     - {inward_deg: 0, x: 0.16, y: -0.06}
-    # The front face; the inner side (x 0.15, y -0.04) kicked 0.3 to 0.9 m, 7 to 69 deg off.
-    # At 45 and 52.5 deg its feasible area is a diagonal band (x up-left); the spots are near
-    # its middle on a 1 cm grid, with every point within 2 cm (the walk's tolerance)
-    # feasible from the standing posture with run_scales 1 to 0.5 (the probe: the planner
-    # over such a grid, not committed). Until the 24th session they were (0.19, 0.015) and
-    # (0.19, 0.03), at the band's lower edge: after their walks 89 of the 123 kicks toward
-    # +-45 had their curves shortened to 25 to 75 % (bench kick, seeds 0 to 2, tree 6dab470),
-    # and those cells spread the most.
-    - {inward_deg: 45, x: 0.195, y: 0.055}
+    - {inward_deg: 45, x: 0.19, y: 0.015}   # the front face: the inner side (x 0.15, y -0.04) kicked 0.3 to 0.9 m, 7 to 69 deg off
     # From 55 deg the inner side. Between 45 and 90 the spots of the two faces do not overlap:
     # interpolated from one to the other (as before these entries) the spot at 60 deg lay
     # outside both areas and the kick was refused after every walk (bench pass, +-60 deg).
     # The change of face is kept away from 45 deg, where the heading's drift during the walk
     # would make a kick asked at 45 deg flip between the two spots.
-    # (The spot test in tests/test_kick_reposition.py checks every spot and the interpolation
-    # between them.)
-    - {inward_deg: 52.5, x: 0.19, y: 0.09}
+    # (y 0.03, not 0.02, since the IK's anchor fix: there the front face's feasible area at
+    # 52.5 deg is a thin diagonal band on a 1 cm grid, and 0.02 fell off it; the spot test
+    # in tests/test_kick_reposition.py checks every spot and the interpolation between them)
+    - {inward_deg: 52.5, x: 0.19, y: 0.03}
     - {inward_deg: 55, x: 0.155, y: -0.03}
     - {inward_deg: 60, x: 0.16, y: -0.02}
     - {inward_deg: 75, x: 0.165, y: 0.02}
