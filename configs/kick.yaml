@@ -303,10 +303,11 @@ reposition:
     # outside both areas and the kick was refused after every walk (bench pass, +-60 deg).
     # The change of face is kept away from 45 deg, where the heading's drift during the walk
     # would make a kick asked at 45 deg flip between the two spots.
-    # (y 0.03, not 0.02, since the IK's anchor fix: there the front face's feasible area at
-    # 52.5 deg is a thin diagonal band on a 1 cm grid, and 0.02 fell off it; the spot test
-    # in tests/test_kick_reposition.py checks every spot and the interpolation between them)
-    - {inward_deg: 52.5, x: 0.19, y: 0.03}
+    # (The front face's feasible area at 52.5 deg is a thin diagonal band on a 1 cm grid: y
+    # 0.02 fell off it with the IK's anchor fix, 0.03 when the run-ups stopped at half; the
+    # spot test in tests/test_kick_reposition.py checks every spot and the interpolation
+    # between them)
+    - {inward_deg: 52.5, x: 0.19, y: 0.04}
     - {inward_deg: 55, x: 0.155, y: -0.03}
     - {inward_deg: 60, x: 0.16, y: -0.02}
     - {inward_deg: 75, x: 0.165, y: 0.02}
