@@ -171,11 +171,8 @@ planning:
   # (down to min_follow_through_m). The foot pushes the ball for about 0.1 s after the first
   # touch: with b scaled at once, the balls of the shortened kicks toward +-45 deg left about
   # 8% slower on average, and those cells spread 37 to 69 mm (per axis) against 25 to 43
-  # (bench kick seed 0). Not below half the run-up: with 35 and 25 % (2 to 2.8 cm of run-up,
-  # 1.1 cm for a side kick; 21 of the 450 kicks of bench kick seeds 0 to 2, tree 6dab470)
-  # the distances strayed from their cells' medians by 8 to 8.5 % (sd), against 3.8 to 4.2 %
-  # at 50 to 100 %. A ball that needs less is walked to.
-  run_scales: [1.0, 0.75, 0.5]
+  # (bench kick seed 0).
+  run_scales: [1.0, 0.75, 0.5, 0.35, 0.25]
   min_kick_duration_s: 0.1   # a shortened Kick phase lasts at least this long
   # b is not shortened below this (m past the ball's near surface; the forward kick's b).
   # Shortened to 3.5 cm, three side kicks of ten went 0.06 to 0.17 m shorter than the mean
@@ -303,11 +300,10 @@ reposition:
     # outside both areas and the kick was refused after every walk (bench pass, +-60 deg).
     # The change of face is kept away from 45 deg, where the heading's drift during the walk
     # would make a kick asked at 45 deg flip between the two spots.
-    # (The front face's feasible area at 52.5 deg is a thin diagonal band on a 1 cm grid: y
-    # 0.02 fell off it with the IK's anchor fix, 0.03 when the run-ups stopped at half; the
-    # spot test in tests/test_kick_reposition.py checks every spot and the interpolation
-    # between them)
-    - {inward_deg: 52.5, x: 0.19, y: 0.04}
+    # (y 0.03, not 0.02, since the IK's anchor fix: there the front face's feasible area at
+    # 52.5 deg is a thin diagonal band on a 1 cm grid, and 0.02 fell off it; the spot test
+    # in tests/test_kick_reposition.py checks every spot and the interpolation between them)
+    - {inward_deg: 52.5, x: 0.19, y: 0.03}
     - {inward_deg: 55, x: 0.155, y: -0.03}
     - {inward_deg: 60, x: 0.16, y: -0.02}
     - {inward_deg: 75, x: 0.165, y: 0.02}
