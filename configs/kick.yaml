@@ -7,24 +7,17 @@
 # four control points.
 table1:
   a: 0.08
-  # The foot pushes the ball for about 0.1 s after the first touch (4.6 cm at cruise speed)
-  # and cruises b less the last ramp after contact (cruise_ramp below): with b 5 cm 3.9 cm, so
-  # the push ran into the ramp, and a contact a few millimetres later met a slowing foot. The
-  # forward kick with the ball exactly at (0.15, -0.05), sensor noise seeds 0 to 19 (a probe
-  # over `kick`, not committed): b 5 cm at 0.34 s 1.139 m, std 44.5 mm, exit speeds 2.3 %
-  # apart (std); b 7 cm at the same cruise speed (0.392 s) 1.286 m, 33.7 mm, 1.4 %; b 7 cm at
-  # 0.42 s 1.192 m, 26.6 mm, 1.4 %. (The side kicks took 7 cm in the 20th session.) The power
-  # table (below) keeps b 5 cm: not recalibrated yet.
-  b: 0.07
+  b: 0.05
   hP0: 0.06
   hP1: 0.04
   hP2: 0.04
   hP3: 0.05
+  # About 1.13 m forward with the cruise time law (below; the power table: 1.19 m at 0.32 s).
   # Faster, the joints' speed limits bind around contact and the distance depends on where the
   # ball lies: 0.25 s went 1.37 m on average with cell spreads (std) up to 220 mm (bench kick,
   # seeds 0 to 3, smoothstep, before the motors' targets were interpolated over the cycle,
-  # configs/sim.yaml). With b 5 cm, 0.34 s went about 1.13 m (the power table: 1.19 m at 0.32 s).
-  duration_s: 0.42
+  # configs/sim.yaml).
+  duration_s: 0.34
   foot_orientation_deg: auto
   strike_shift_m: 0.0   # ours: where on its face the foot strikes (see planning.other_strike_shifts_m)
   # Ours: the sole turns by this much over the kick curve, flat at contact (kick_schema.Table1).

@@ -464,16 +464,16 @@ def test_a_shortened_curve_keeps_its_follow_through_and_foot_speed(lean, spec):
     assert kept.b == t1.b  # the follow-through is kept: the foot pushes the ball through it
     assert (kept.a + kept.b) / kept.duration_s == pytest.approx((t1.a + t1.b) / t1.duration_s)
     scales = spec.planning.run_scales
-    # The forward and side kicks' follow-throughs are longer than the shortest allowed: each
-    # is shortened only after every run-up has been tried with all of it.
+    # The forward kick's b is the shortest follow-through allowed: no length shortens it.
+    # The side kick's is longer, and is shortened only after every run-up has been tried
+    # with all of it.
+    assert t1.b == spec.planning.min_follow_through_m
+    assert [(scale, kept) for scale, kept, _ in planner._curve_lengths(t1)] == [
+        (scale, True) for scale in scales]
     side = table1_for(spec, 90.0)
-    for table in (t1, side):
-        assert table.b > spec.planning.min_follow_through_m
-        assert [(scale, kept) for scale, kept, _ in planner._curve_lengths(table)] == [
-            (scale, True) for scale in scales] + [(scale, False) for scale in scales if scale < 1.0]
-    at_least = t1.model_copy(update={"b": spec.planning.min_follow_through_m})
-    assert [(scale, kept) for scale, kept, _ in planner._curve_lengths(at_least)] == [
-        (scale, True) for scale in scales]  # b already the shortest: no length shortens it
+    assert side.b > spec.planning.min_follow_through_m
+    assert [(scale, kept) for scale, kept, _ in planner._curve_lengths(side)] == [
+        (scale, True) for scale in scales] + [(scale, False) for scale in scales if scale < 1.0]
     short = planner._shortened(side, 0.25, follow_through=False)
     assert short.a == pytest.approx(0.25 * side.a)
     assert short.b == pytest.approx(spec.planning.min_follow_through_m)
