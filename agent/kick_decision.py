@@ -33,7 +33,8 @@ class KickDecision:
     # when the kick behavior that was played was last asked for (agent time): after the
     # walks its first request led to, if any
     kick_request_s: float | None = None
-    # the foot ("left" or "right") of the kick behavior that was played, once it is known
+    # the foot ("left" or "right") of the kick behavior asked for, once it is known: the omni
+    # kick's plan's, the keyframe kick's own (the kick may still be refused or dropped)
     kicked_foot: str | None = None
     finished: bool = False  # the kick is over: done, or given up
     turned_rad: float = 0.0  # the robot's heading change since the decision (IMU)

@@ -74,7 +74,7 @@ class KickRecord:
     # when the kick behavior that was played was asked for (agent time): after the walks
     # that its first request led to, if any
     requested_s: float | None = None
-    foot: str | None = None  # the foot of the kick played ("left" or "right"), if known
+    foot: str | None = None  # the foot ("left" or "right") that kicked, when it was played
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -362,7 +362,7 @@ class SoccerDecision:
         record = self.kicks[-1]
         record.finished_s, record.kicked = world.time_s, kicked
         record.requested_s = self._sub.kick_request_s if self._sub is not None else None
-        record.foot = self._sub.kicked_foot if self._sub is not None else None
+        record.foot = self._sub.kicked_foot if self._sub is not None and kicked else None
         if dropped is not None:
             record.dropped = dropped
         s = self._situation

@@ -264,7 +264,7 @@ def test_a_fall_ends_the_kick_in_progress(spec):
         decision.kicks.append(KickRecord(10.0, "shot", (4.5, 0.0), None, 2.8, 0.0, "shot"))
         decision._state, decision.intention = "kick", "kick"
         decision._sub = SimpleNamespace(kicking=kicking, kick_request_s=15.0 if kicking else None,
-                                         kicked_foot="right" if kicking else None)
+                                        kicked_foot="right" if kicking else None)
         guard = FallGuard(decision)
         guard.detector = SimpleNamespace(update=lambda world: None, falling=True)
         guard.decide(world, behaviors)
@@ -274,7 +274,7 @@ def test_a_fall_ends_the_kick_in_progress(spec):
         assert record.finished_s == 20.0 and record.kicked is played
         assert (record.dropped == "the player fell") is not played
         assert record.requested_s == (15.0 if kicking else None)  # when the kick was asked for
-        assert record.foot == ("right" if kicking else None)  # the foot the kick played
+        assert record.foot == ("right" if played else None)  # the foot, of a kick played
 
 
 def test_players_walk_clear_of_the_other_robots_they_see(spec, monkeypatch):

@@ -864,12 +864,14 @@ def test_the_sole_swing_lets_the_foot_strike_faster_within_the_joint_speed_limit
     speeds = {}
     for swing in (0.0, 30.0):
         t1 = table1_for(spec, 0.0).model_copy(update={"duration_s": 0.1, "sole_swing_deg": swing})
-        # (0.14 m ahead, 7 cm beside the support sole: there the flat kick's curve fits with
-        # half its run-up; from 0.15 m it needed 35 %, a run-up too short to reach the
-        # phase's speed, and at y -0.06 no half run-up fits since run_scales stop at 0.5)
+        # (0.14 m ahead, 7 cm beside the support sole: there the flat kick's curve keeps half
+        # its run-up; at y -0.06, or 0.15 m ahead, it keeps 35 %, a run-up too short to
+        # reach the phase's speed, since shortening keeps the follow-through)
         plan = planner.plan("left", posture.pelvis, home, posture.joints,
                             np.array([0.14, -0.07, BALL_RADIUS]), 0.0, t1)
         assert not isinstance(plan, Refusal), plan.reason
+        if swing == 0.0:
+            assert plan.table1.a >= 0.5 * t1.a - 1e-9
         speeds[swing] = _contact_speed(plan)
     assert speeds[30.0] > 1.25 * speeds[0.0], speeds
     contact = plan.sole_on_kick_curve(plan.contact_fraction)
@@ -1419,3 +1421,4 @@ def test_the_kick_decision_records_the_foot_of_the_kick_played():
     played = after(SimpleNamespace(kick="right"), done=True)
     assert played.kicked_foot == "right" and played.finished
     assert after(None, done=True).kicked_foot is None
+
