@@ -266,7 +266,8 @@ def test_a_kick_refused_near_its_spot_walks_again_closer(spec):
         decision._kick_foot, decision._state = "right", "kick"
         decision._long_walked = long_walked
         requests = []
-        kick = SimpleNamespace(done=lambda: True, log=SimpleNamespace(refused="out of reach", plan=None))
+        kick = SimpleNamespace(done=lambda: True, log=SimpleNamespace(refused="out of reach",
+                                                                      plan=None))
         behaviors = SimpleNamespace(current_name="kick", current=kick,
                                     request=lambda name, **kw: requests.append((name, kw)))
         world = SimpleNamespace(time_s=5.0, ball=SimpleNamespace(
@@ -353,7 +354,8 @@ def test_a_refused_outward_far_kick_walks_again_with_its_foot(spec):
     decision.walks = [Reposition("left", spot, np.zeros(3))]
     decision._kick_foot, decision._state, decision._long_walked = "left", "kick", True
     requests = []
-    kick = SimpleNamespace(done=lambda: True, log=SimpleNamespace(refused="out of reach", plan=None))
+    kick = SimpleNamespace(done=lambda: True, log=SimpleNamespace(refused="out of reach",
+                                                                  plan=None))
     behaviors = SimpleNamespace(current_name="kick", current=kick,
                                 request=lambda name, **kw: requests.append((name, kw)))
     world = SimpleNamespace(time_s=5.0, ball=SimpleNamespace(
