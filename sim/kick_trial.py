@@ -174,8 +174,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     rest_robot = to_world.T @ (world.ball_position()[:2] - start_xy)
     moved = rest_robot - np.asarray(trial.ball_xy, float)
     contact_time, touched_before = kick_contact(touches, kicked_at, decision.kick_request_s,
-                                                _kicking_leg_links(robot, trial.kicker, kick,
-                                                                   decision))
+                                                leg_links(robot, decision.kicked_foot))
     outcome = _omni_outcome(kick, decision) if trial.kicker == "omni" else _keyframe_outcome(decision)
     result = _result(trial, outcome, rest_robot, moved, contact_time, player.falls > 0,
                      kicked_at, t.min_direction_distance_m)
@@ -239,13 +238,6 @@ def leg_links(robot, foot: str | None) -> set[int] | None:
     if foot not in KICKING_LEG_LINKS:
         return None
     return {robot.link_index[name] for name in KICKING_LEG_LINKS[foot]}
-
-
-def _kicking_leg_links(robot, kicker: str, kick, decision) -> set[int] | None:
-    """PyBullet link indices of the leg that kicked (None where the trial does not say)."""
-    if kicker == "omni":
-        return leg_links(robot, None if kick.log.plan is None else kick.log.plan.kick)
-    return leg_links(robot, decision.kick_foot)
 
 
 def _estimate_error(agent, robot, world) -> float | None:
