@@ -7,7 +7,7 @@
 # four control points.
 table1:
   a: 0.08
-  b: 0.05
+  b: 0.07
   hP0: 0.06
   hP1: 0.04
   hP2: 0.04
@@ -17,7 +17,7 @@ table1:
   # ball lies: 0.25 s went 1.37 m on average with cell spreads (std) up to 220 mm (bench kick,
   # seeds 0 to 3, smoothstep, before the motors' targets were interpolated over the cycle,
   # configs/sim.yaml).
-  duration_s: 0.34
+  duration_s: 0.42
   foot_orientation_deg: auto
   strike_shift_m: 0.0   # ours: where on its face the foot strikes (see planning.other_strike_shifts_m)
   # Ours: the sole turns by this much over the kick curve, flat at contact (kick_schema.Table1).
@@ -52,8 +52,8 @@ table1:
 # and strikes with the front part of the inner side, which keeps the ankle nearer the hip.
 table1_by_direction:
   # outward kicks (the outer side, or the front turned outward) are not calibrated: aim_offset 0
-  - {inward_deg: -45, aim_offset_deg: 0.0}
-  - {inward_deg: 45, strike_shift_m: 0.0, sole_swing_deg: 0.0, aim_offset_deg: -0.02}
+  - {inward_deg: -45, b: 0.05, duration_s: 0.34, aim_offset_deg: 0.0}
+  - {inward_deg: 45, b: 0.05, duration_s: 0.34, strike_shift_m: 0.0, sole_swing_deg: 0.0, aim_offset_deg: -0.02}
   # (duration: 0.14 s scaled with the forward kick's 0.25 -> 0.32 s; 0.14 and 0.22 s were no
   # steadier: bench kick seed 0, #1 and #2 toward +-90, 10 kicks each, 0.8 to 1.5 m; with the
   # cruise time law, seed 0, #1 toward +90 and -90 and #2 toward -90: 0.22 s spread 189 / 99
@@ -250,23 +250,21 @@ planning:
   give_up_miss_m: 0.03
 
 # Kick power: a requested distance picks the Kick phase's duration and the curve lengths by
-# linear interpolation in this table (the points of `run_agent.py bench kick-power
-# --calibrate`, seed 0, 5 kicks per duration, from position #2 toward 0 deg; refitted for the
-# cruise time law: 1.49/1.53/1.44/1.26/1.19/0.98/0.58/0.30 m at
-# 0.14/0.18/0.22/0.26/0.32/0.40/0.50/0.65 s; its fit put 0.5 m at 0.541 s, which went 0.42 m
-# (`bench kick-power`; 0.52 s, set by hand between the sweep's points: 0.49 m), and 1.0 m at
-# 0.394 s. With smoothstep, the sweep before:
-# 1.48/1.49/1.43/1.40/1.20/0.87/0.72/0.35 m).
-# Below about 0.2 s the distance no longer grows with a flat sole (the joints' speed limits
-# bind along most of the curve): 1.53 m at most; farther kicks swing the sole (last entry),
-# up to 45 deg from straight ahead.
+# linear interpolation in this table: the points of `run_agent.py bench kick-power --calibrate
+# --params P` (P: this file), seed 0, 5 kicks per duration, from position #2 toward 0 deg,
+# with table1's 7 cm follow-through: 1.31/1.45/1.45/1.41/1.46/1.24/0.87/0.37/0.26/0.19 m at
+# 0.14/0.18/0.22/0.26/0.32/0.40/0.50/0.65/0.85/1.10 s; 0.5 and 1.0 m are its fit's
+# interpolations. Below 0.32 s the distance no longer grows with a flat sole (the planner
+# slows a faster Kick phase for the joints' speed limits; a guess, not checked): 1.46 m at
+# most; farther kicks swing the sole (last entry), up to 45 deg from straight ahead.
+# (With the 5 cm follow-through the sweep went 1.49/1.53/1.44/1.26/1.19/0.98/0.58/0.30 m at
+# 0.14 to 0.65 s: power_across, below.)
 power:
-  - {distance_m: 0.5, duration_s: 0.52, a: 0.08, b: 0.05}
-  - {distance_m: 1.0, duration_s: 0.394, a: 0.08, b: 0.05}
-  - {distance_m: 1.19, duration_s: 0.32, a: 0.08, b: 0.05}
-  - {distance_m: 1.26, duration_s: 0.26, a: 0.08, b: 0.05}
-  - {distance_m: 1.44, duration_s: 0.22, a: 0.08, b: 0.05}
-  - {distance_m: 1.53, duration_s: 0.18, a: 0.08, b: 0.05}   # the sweep's farthest point
+  - {distance_m: 0.5, duration_s: 0.611, a: 0.08, b: 0.07}
+  - {distance_m: 0.87, duration_s: 0.50, a: 0.08, b: 0.07}
+  - {distance_m: 1.0, duration_s: 0.465, a: 0.08, b: 0.07}
+  - {distance_m: 1.24, duration_s: 0.40, a: 0.08, b: 0.07}
+  - {distance_m: 1.46, duration_s: 0.32, a: 0.08, b: 0.07}   # the sweep's farthest point
   # Farther: the forward kick optimised for distance (`optimize kick --objective distance
   # --budget 384 --seed 0`; `bench kick` #2 forward, 10 trials: 2.84 m, mean rest point
   # -0.5 deg off, no fall; with the Kick phase slowed only where a limit binds, one kick
@@ -282,6 +280,23 @@ power:
   # --direction 0 --distance 2.9 --no-walk --seed K`, K = 0, 1); 0.09 s: 3.01 / 3.04 m (0.08:
   # 3.02 / 2.88).
   - {distance_m: 2.9, duration_s: 0.09, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
+
+# The power of kicks across the body (taken with a weight rising from 0 at 0 deg to 1 at 45,
+# behaviors/kick/power.py): the forward kick's flat-sole calibration with the 5 cm
+# follow-through that the kicks from 45 deg on keep (table1_by_direction), scaled by its
+# ratios to the Table 1 it was measured with. (`bench kick-power --calibrate`, seed 0, cruise
+# time law: 1.49/1.53/1.44/1.26/1.19/0.98/0.58/0.30 m at 0.14/0.18/0.22/0.26/0.32/0.40/0.50/0.65
+# s; its fit put 0.5 m at 0.541 s, which went 0.42 m; 0.52 s, set by hand between the sweep's
+# points, 0.49 m.) The kicks across the body were never calibrated on their own.
+power_across:
+  measured_with: {duration_s: 0.34, a: 0.08, b: 0.05}
+  points:
+    - {distance_m: 0.5, duration_s: 0.52, a: 0.08, b: 0.05}
+    - {distance_m: 1.0, duration_s: 0.394, a: 0.08, b: 0.05}
+    - {distance_m: 1.19, duration_s: 0.32, a: 0.08, b: 0.05}
+    - {distance_m: 1.26, duration_s: 0.26, a: 0.08, b: 0.05}
+    - {distance_m: 1.44, duration_s: 0.22, a: 0.08, b: 0.05}
+    - {distance_m: 1.53, duration_s: 0.18, a: 0.08, b: 0.05}
 
 # Not in the paper: a kick refused from here for where the ball lies (outside the single-support
 # workspace for the direction asked: `behaviors/kick/reposition.py`) is done after a short walk
@@ -358,7 +373,7 @@ reposition:
   # kick each, from (0.15, -0.05) 2.94 m, (0.145, -0.045) 2.92, (0.15, -0.06) 2.96, (0.14,
   # -0.05) 2.70, but from the flat kick's spot (0.16, -0.06) 2.30 and (0.175, -0.06) 1.90 m.
   long_kick:
-    beyond_m: 1.53              # the flat-sole kick's farthest (power; checked on loading)
+    beyond_m: 1.46              # the flat-sole kick's farthest (power; checked on loading)
     within_deg: 10.0
     turn_to_deg: 0.0
     ball_spot: [0.15, -0.05]

@@ -204,6 +204,37 @@ class PowerPoint(Strict):
         return all(getattr(self, key) is None for key in POWER_SET_KEYS)
 
 
+class PowerMeasuredWith(Strict):
+    """The Table 1 values a power calibration was measured with (the Kick phase's duration,
+    s; the run-up a and the follow-through b, m): a direction's Table 1 is scaled by each
+    point's values over these."""
+
+    duration_s: float = Field(gt=0)
+    a: float = Field(gt=0)
+    b: float = Field(gt=0)
+
+
+class PowerAcross(Strict):
+    """The flat-sole power calibration that kicks across the body take (behaviors/kick/power.py):
+    its points, none setting a Table 1 value but the power's, and the Table 1 they were
+    measured with."""
+
+    measured_with: PowerMeasuredWith
+    points: list[PowerPoint] = Field(min_length=2)
+
+    @model_validator(mode="after")
+    def _flat_and_sorted(self) -> "PowerAcross":
+        distances = [p.distance_m for p in self.points]
+        if distances != sorted(distances):
+            raise ValueError("points: expected increasing distance_m")
+        for index, point in enumerate(self.points):
+            if not point.flat:
+                keys = [key for key in POWER_SET_KEYS if getattr(point, key) is not None]
+                raise ValueError(f"points[{index}]: sets {', '.join(keys)}; expected only "
+                                 f"distance_m, duration_s, a and b (a flat-sole calibration)")
+        return self
+
+
 class BallSpot(Strict):
     """Where the ball should lie for a kick `inward_deg` from the right foot's forward axis
     toward the support foot (robot frame, m; mirrored in y for the left foot)."""
@@ -335,6 +366,9 @@ class KickSpec(Strict):
     stability: StabilitySpec
     planning: PlanningSpec
     power: list[PowerPoint] = Field(min_length=2, description="requested distance -> parameters")
+    power_across: PowerAcross | None = Field(None, description=(
+        "the flat-sole calibration kicks across the body take (None: the flat entries of "
+        "`power`, measured with `table1`)"))
     reposition: RepositionSpec
 
     @model_validator(mode="after")

@@ -75,12 +75,14 @@ def test_table1_by_direction_is_interpolated_and_held_beyond_the_last_entry(spec
     assert halfway.a == pytest.approx(expected)
     # Values an entry leaves out are table1's.
     assert table1_for_direction(spec, 45.0).hP0 == pytest.approx(spec.table1.hP0 if by[45.0].hP0 is None else by[45.0].hP0)
-    # Power scales a direction's values by the forward kick's ratios (across the body, those
-    # of the flat-sole entries: the last one swings the sole).
-    flat_top = spec.power[-2]
-    far = table1_for(spec, 90.0, flat_top.distance_m)
+    # Power scales a direction's values by a calibration's ratios: across the body, those of
+    # power_across to the Table 1 it was measured with.
+    across = spec.power_across
+    top = across.points[-1]
+    far = table1_for(spec, 90.0, top.distance_m)
     assert far.duration_s == pytest.approx(
-        lateral.duration_s * flat_top.duration_s / spec.table1.duration_s)
+        lateral.duration_s * top.duration_s / across.measured_with.duration_s)
+    assert far.b == pytest.approx(lateral.b * top.b / across.measured_with.b)
 
 
 def test_table1_by_direction_must_be_sorted_and_leave_0_to_table1(tmp_path, spec):
@@ -165,14 +167,53 @@ def test_a_power_entry_changes_the_forward_table1_and_the_change_fades_toward_45
     own = table1_for(spec, 22.5)
     assert half.sole_swing_deg == pytest.approx(own.sole_swing_deg + 0.5 * far.sole_swing_deg)
     assert half.hP1 == pytest.approx(own.hP1 + 0.5 * (far.hP1 - spec.table1.hP1))
-    flat_top = spec.power[-2].distance_m
+    across_top = spec.power_across.points[-1].distance_m
     for inward in (45.0, -45.0, 90.0):
         kick = table1_for(spec, inward, top)
         assert kick.sole_swing_deg == 0.0
         assert kick.hP1 == pytest.approx(table1_for(spec, inward).hP1)
-        assert kick.duration_s == pytest.approx(table1_for(spec, inward, flat_top).duration_s)
+        assert kick.duration_s == pytest.approx(table1_for(spec, inward, across_top).duration_s)
     # requests at or below the flat-sole entries do not swing
     assert table1_for(spec, 0.0, spec.power[-2].distance_m).sole_swing_deg == 0.0
+
+
+def test_the_forward_kick_takes_its_own_power_and_kicks_across_the_body_power_across(spec):
+    """The forward kick (7 cm follow-through) takes `power`; from 45 deg on a kick takes
+    `power_across`, scaled against the Table 1 it was measured with (the 5 cm follow-through
+    those kicks keep); in between the ratios are blended by forward_weight. Without
+    `power_across`, the flat entries of `power` serve across the body, against `table1`."""
+    distance = 1.0
+    forward = table1_for(spec, 0.0, distance)
+    point = table1_for_distance(spec.table1, spec.power, distance)
+    assert (forward.duration_s, forward.b) == pytest.approx((point.duration_s, point.b))
+    across = spec.power_across
+    across_point = table1_for_distance(spec.table1, across.points, distance)
+    at_45 = table1_for(spec, 45.0, distance)
+    own_45 = table1_for_direction(spec, 45.0)
+    assert at_45.duration_s == pytest.approx(
+        own_45.duration_s * across_point.duration_s / across.measured_with.duration_s)
+    assert at_45.b == pytest.approx(own_45.b)  # the calibration's b is the one it keeps
+    own_half = table1_for_direction(spec, 22.5)
+    ratio = 0.5 * (point.duration_s / spec.table1.duration_s
+                   + across_point.duration_s / across.measured_with.duration_s)
+    assert table1_for(spec, 22.5, distance).duration_s == pytest.approx(own_half.duration_s * ratio)
+    alone = spec.model_copy(update={"power_across": None})
+    flat = table1_for_distance(spec.table1, [p for p in spec.power if p.flat], distance)
+    assert table1_for(alone, 45.0, distance).duration_s == pytest.approx(
+        own_45.duration_s * flat.duration_s / spec.table1.duration_s)
+
+
+def test_power_across_takes_only_flat_sorted_points(tmp_path, spec):
+    import yaml
+
+    for change, expected in (({"sole_swing_deg": 10.0}, r"power_across.*points\[1\]: sets sole_swing_deg"),
+                             ({"distance_m": 0.1}, "power_across.*increasing distance_m")):
+        data = spec.model_dump(mode="json", exclude_none=True)
+        data["power_across"]["points"][1].update(change)
+        path = tmp_path / "kick.yaml"
+        path.write_text(yaml.safe_dump(data))
+        with pytest.raises(ConfigError, match=expected):
+            load(KickSpec, path)
 
 
 def test_polygon_distance():

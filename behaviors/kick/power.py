@@ -11,7 +11,10 @@ distance asked.
   An entry may also set Table 1 values of the forward kick (heights, striking point, sole
   swing: a kick optimised for distance). Such entries count with a weight that falls from 1 at
   0 deg to 0 at the first `table1_by_direction` entry: a kick across the body takes its power
-  from the other entries (the flat-sole calibration) and keeps its own Table 1.
+  from the flat-sole calibration and keeps its own Table 1. That calibration is
+  `power_across` when given (its ratios taken against the Table 1 it was measured with: the
+  forward kick's own may then differ, as its follow-through does), else the entries of
+  `power` that set nothing else.
 """
 from __future__ import annotations
 
@@ -61,24 +64,35 @@ def table1_for(spec: KickSpec, inward_deg: float, distance_m: float | None = Non
     table1 = table1_for_direction(spec, inward_deg)
     if distance_m is None:
         return table1
-    forward = _blended_forward(spec, inward_deg, distance_m)
-    update = {key: getattr(table1, key) * forward[key] / getattr(spec.table1, key)
-              for key in POWER_KEYS if getattr(spec.table1, key) > 0}
-    update.update({key: getattr(table1, key) + forward[key] - getattr(spec.table1, key)
+    weight = forward_weight(spec, inward_deg)
+    forward = table1_for_distance(spec.table1, spec.power, distance_m)
+    across, measured_with = _across_calibration(spec, distance_m)
+    update = {}
+    for key in POWER_KEYS:
+        ratio = (weight * _ratio(forward, spec.table1, key)
+                 + (1.0 - weight) * _ratio(across, measured_with, key))
+        update[key] = getattr(table1, key) * ratio
+    update.update({key: getattr(table1, key) - getattr(spec.table1, key)
+                   + weight * getattr(forward, key) + (1.0 - weight) * getattr(across, key)
                    for key in POWER_SET_KEYS})
     return table1.model_copy(update=update)
 
 
-def _blended_forward(spec: KickSpec, inward_deg: float, distance_m: float) -> dict[str, float]:
-    """The forward kick's power values for `distance_m` as a kick `inward_deg` takes them: the
-    whole table's, weighted by forward_weight, and those of the entries that change no other
-    Table 1 value (the flat-sole calibration), weighted by the rest."""
-    whole = table1_for_distance(spec.table1, spec.power, distance_m)
-    flat_entries = [p for p in spec.power if p.flat]
-    flat = table1_for_distance(spec.table1, flat_entries, distance_m) if flat_entries else whole
-    weight = forward_weight(spec, inward_deg)
-    return {key: weight * getattr(whole, key) + (1.0 - weight) * getattr(flat, key)
-            for key in POWER_KEYS + POWER_SET_KEYS}
+def _ratio(point: Table1, measured_with, key: str) -> float:
+    """How much a power point scales Table 1's `key` (1 where the calibration's value is 0)."""
+    reference = getattr(measured_with, key)
+    return getattr(point, key) / reference if reference > 0 else 1.0
+
+
+def _across_calibration(spec: KickSpec, distance_m: float) -> tuple[Table1, object]:
+    """The flat-sole calibration's values for `distance_m` and the Table 1 it was measured
+    with: `power_across` when the spec has one (the forward kick's own table then serves the
+    forward kick only), else the flat entries of `power`, measured with `table1`."""
+    if spec.power_across is not None:
+        return (table1_for_distance(spec.table1, spec.power_across.points, distance_m),
+                spec.power_across.measured_with)
+    flat_entries = [p for p in spec.power if p.flat] or spec.power
+    return table1_for_distance(spec.table1, flat_entries, distance_m), spec.table1
 
 
 def forward_weight(spec: KickSpec, inward_deg: float) -> float:
