@@ -117,6 +117,8 @@ class KickOnce(KickDecision):
     _kick_foot: str | None = field(default=None, repr=False)
     _walk_target: np.ndarray | None = field(default=None, repr=False)  # a turning walk's (ball frame)
     _long_walked: bool = field(default=False, repr=False)  # the last walk went to the far kick's spot
+    # no walk can help any more: the kick may shorten its run-up fully (reposition.min_run_scale)
+    _any_run_up: bool = field(default=False, repr=False)
 
     def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None:
         self._track_heading(world)
@@ -146,6 +148,8 @@ class KickOnce(KickDecision):
         arguments = {"direction_deg": self._direction_now(), "foot": self._kick_foot or self.foot}
         if self.distance_m is not None:
             arguments["distance_m"] = self.distance_m
+        if self._min_run_scale() is not None:
+            arguments["min_run_scale"] = self._min_run_scale()
         behaviors.request("kick", **arguments)
         if self.kick_time_s is None:
             self.kick_time_s = world.time_s
@@ -181,6 +185,12 @@ class KickOnce(KickDecision):
                 walk = plan_reposition(self.reposition, world.ball.position,
                                        self._direction_now(), self._kick_foot or self.foot,
                                        tolerance_m=tolerance)
+        if walk is None and refused is not None and self._min_run_scale() is not None:
+            # refused for the run-up it was held to, and no walk can help: kick from here
+            # with whatever run-up fits
+            self._any_run_up = True
+            self._state = "settle"
+            return
         if walk is None:
             self.finished = True
             behaviors.request("stand")
@@ -189,6 +199,17 @@ class KickOnce(KickDecision):
             self.first_refusal = refused
         self._long_walked = False  # this walk goes to the direction's spot: no spot correction
         self._start_walk(walk, tolerance, world, behaviors)
+
+    def _min_run_scale(self) -> float | None:
+        """The shortest run-up (share of Table 1's) the next kick request may plan: the
+        reposition's `min_run_scale` while walks are left and a walk could help, after that
+        None (any). A run-up cut to a quarter or a third went 0.96 to 1.30 m where the whole
+        one went 1.09 to 1.22 (configs/kick.yaml reposition)."""
+        spec = self.reposition
+        if (spec is None or not spec.enabled or spec.min_run_scale is None or self._any_run_up
+                or len(self.walks) >= spec.attempts):
+            return None
+        return spec.min_run_scale
 
     def _long_kick_walk(self, world: WorldModel) -> tuple[Reposition, float | None] | None:
         """Before the first request of a kick farther than the flat-sole kick reaches, a walk that

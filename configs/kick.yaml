@@ -7,12 +7,20 @@
 # four control points.
 table1:
   a: 0.08
+  # The follow-through: 7 cm (5 cm until the 25th session; the kicks from 45 deg on keep 5,
+  # table1_by_direction), the Kick phase 0.42 s (0.34) for the same speed in the cruise. The
+  # forward kick with the ball at (0.15, -0.05), no jitter, 20 sensor-noise seeds: std 48.7
+  # mm with 5 cm, 26.2 mm with 5 cm and no camera calibration error, 26.0 mm with 7 cm; the
+  # ball placed a few millimetres off spreads the kick only with the short follow-through
+  # (why is a guess: the foot pushes the ball about 4.6 cm, and cruises 3.9 cm after
+  # contact with 5 cm). bench kick's forward cells, seed 0: 19.6 / 32.1 / 27.5 mm per axis
+  # against 50 / 34 / 34 with 5 cm (tree 6dab470).
   b: 0.07
   hP0: 0.06
   hP1: 0.04
   hP2: 0.04
   hP3: 0.05
-  # About 1.13 m forward with the cruise time law (below; the power table: 1.19 m at 0.32 s).
+  # About 1.15 m forward with the cruise time law (below; the power table: 1.24 m at 0.40 s).
   # Faster, the joints' speed limits bind around contact and the distance depends on where the
   # ball lies: 0.25 s went 1.37 m on average with cell spreads (std) up to 220 mm (bench kick,
   # seeds 0 to 3, smoothstep, before the motors' targets were interpolated over the cycle,
@@ -51,16 +59,20 @@ table1:
 # body has a short curve, because the NAO's leg reaches only about 6 cm outward of its stance,
 # and strikes with the front part of the inner side, which keeps the ankle nearer the hip.
 table1_by_direction:
-  # outward kicks (the outer side, or the front turned outward) are not calibrated: aim_offset 0
+  # outward kicks (the outer side, or the front turned outward) are not calibrated: aim_offset 0.
+  # From 45 deg on (either side) the kicks keep the 5 cm follow-through and 0.34 s the forward
+  # kick had until the 25th session (their power: power_across); with the forward kick's 7 cm
+  # and 0.42 s, #1 toward -45 / +45 and #2 toward -45 spread 40 / 56 / 42 mm against 25.5 /
+  # 42.6 / 33 (bench kick seed 0, tree 99ec133 against 880492d).
   - {inward_deg: -45, b: 0.05, duration_s: 0.34, aim_offset_deg: 0.0}
   - {inward_deg: 45, b: 0.05, duration_s: 0.34, strike_shift_m: 0.0, sole_swing_deg: 0.0, aim_offset_deg: -0.02}
   # (duration: 0.14 s scaled with the forward kick's 0.25 -> 0.32 s; 0.14 and 0.22 s were no
   # steadier: bench kick seed 0, #1 and #2 toward +-90, 10 kicks each, 0.8 to 1.5 m; with the
   # cruise time law, seed 0, #1 toward +90 and -90 and #2 toward -90: 0.22 s spread 189 / 99
   # / 46 mm against 275 / 158 / 58 at 0.18 s, but went 0.78 / 0.86 / 0.87 m against 1.00 /
-  # 1.06 / 1.02, which would take the mean distance of bench kick below 1.0 m). Asked a distance, it is scaled by the power
-  # table's duration over table1's 0.34 s (0.32 s until the cruise law): 0.24 s for 1.2 m,
-  # 0.14 s beyond 1.53 m.
+  # 1.06 / 1.02, which would take the mean distance of bench kick below 1.0 m). Asked a
+  # distance, it is scaled by power_across's duration over the 0.34 s it was measured with:
+  # 0.24 s for 1.2 m, 0.14 s beyond 1.53 m.
   # The follow-through b: 7 cm (4 cm until the 20th session, then 5; the phase lengthened
   # with it at the same speed, 0.457 m/s in the cruise). The foot pushes the ball for about
   # 0.1 s after the first touch (4.6 cm at that speed), the ball rolling at the foot's speed
@@ -255,8 +267,9 @@ planning:
 # with table1's 7 cm follow-through: 1.31/1.45/1.45/1.41/1.46/1.24/0.87/0.37/0.26/0.19 m at
 # 0.14/0.18/0.22/0.26/0.32/0.40/0.50/0.65/0.85/1.10 s; 0.5 and 1.0 m are its fit's
 # interpolations. Below 0.32 s the distance no longer grows with a flat sole (the planner
-# slows a faster Kick phase for the joints' speed limits; a guess, not checked): 1.46 m at
-# most; farther kicks swing the sole (last entry), up to 45 deg from straight ahead.
+# slows a faster Kick phase for the joints' speed limits; a guess, not checked): 1.41 to 1.46
+# m from 0.18 to 0.32 s; farther kicks swing the sole (last entry), up to 45 deg from
+# straight ahead.
 # (With the 5 cm follow-through the sweep went 1.49/1.53/1.44/1.26/1.19/0.98/0.58/0.30 m at
 # 0.14 to 0.65 s: power_across, below.)
 power:
@@ -264,7 +277,9 @@ power:
   - {distance_m: 0.87, duration_s: 0.50, a: 0.08, b: 0.07}
   - {distance_m: 1.0, duration_s: 0.465, a: 0.08, b: 0.07}
   - {distance_m: 1.24, duration_s: 0.40, a: 0.08, b: 0.07}
-  - {distance_m: 1.46, duration_s: 0.32, a: 0.08, b: 0.07}   # the sweep's farthest point
+  # The plateau's fast end: the far kick's entry is interpolated from here (from 1.46 m at
+  # 0.32 s, 2.0 m asked went 1.76 m: `bench kick-power --seed 0`)
+  - {distance_m: 1.45, duration_s: 0.18, a: 0.08, b: 0.07}
   # Farther: the forward kick optimised for distance (`optimize kick --objective distance
   # --budget 384 --seed 0`; `bench kick` #2 forward, 10 trials: 2.84 m, mean rest point
   # -0.5 deg off, no fall; with the Kick phase slowed only where a limit binds, one kick
@@ -357,6 +372,13 @@ reposition:
   # (2 until the motors' targets came to be interpolated over the cycle: then two kicks of
   # 150 were refused after two walks, bench kick seed 2, #2 toward -45 and #3 toward +45)
   attempts: 3
+  # A kick walks to its spot rather than shorten its run-up below this share (planning.
+  # run_scales), while walks are left and a walk can help; then any run-up. Over bench kick's
+  # 450 kicks (seeds 0 to 2, tree 6dab470), the distances about the median of the whole
+  # run-up's kicks of the same cell: rms 8.5 % for 25 and 35 % (14 kicks, -16 to +13 %), 6.3 %
+  # for 50 % (25), 5.3 % for 75 % (50), 3.6 % for the whole (281). Refusing the short ones
+  # outright (run_scales down to 0.5) lost a cell: a kick refused after its three walks.
+  min_run_scale: 0.5
   # A kick refused after a walk that left the ball within the walk's 2 cm of its spot walked
   # no more: the feasible area of some spots is narrower (#3 toward -45 refused so after one
   # walk, bench kick seeds 1 and 3). It walks again, to within this.
@@ -373,7 +395,7 @@ reposition:
   # kick each, from (0.15, -0.05) 2.94 m, (0.145, -0.045) 2.92, (0.15, -0.06) 2.96, (0.14,
   # -0.05) 2.70, but from the flat kick's spot (0.16, -0.06) 2.30 and (0.175, -0.06) 1.90 m.
   long_kick:
-    beyond_m: 1.46              # the flat-sole kick's farthest (power; checked on loading)
+    beyond_m: 1.45              # the flat-sole kick's farthest (power; checked on loading)
     within_deg: 10.0
     turn_to_deg: 0.0
     ball_spot: [0.15, -0.05]

@@ -322,6 +322,10 @@ class RepositionSpec(Strict):
         "spot walks again to within this (m; None: it gives up)"))
     long_kick: LongKickSpec | None = Field(default=None, description="far kicks walk to their "
                                            "ball spot first (None: never)")
+    min_run_scale: float | None = Field(default=None, gt=0, le=1, description=(
+        "a kick walks to its ball spot rather than shorten its run-up below this share of a "
+        "(planning.run_scales), while its walks last and a walk can help; then it may (None: "
+        "every run scale from the start)"))
 
     @property
     def position_tolerance_m(self) -> float | None:

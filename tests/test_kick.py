@@ -505,16 +505,21 @@ def test_a_shortened_curve_keeps_its_follow_through_and_foot_speed(lean, spec):
     assert kept.b == t1.b  # the follow-through is kept: the foot pushes the ball through it
     assert (kept.a + kept.b) / kept.duration_s == pytest.approx((t1.a + t1.b) / t1.duration_s)
     scales = spec.planning.run_scales
-    # The forward kick's b is the shortest follow-through allowed: no length shortens it.
-    # The side kick's is longer, and is shortened only after every run-up has been tried
-    # with all of it.
-    assert t1.b == spec.planning.min_follow_through_m
-    assert [(scale, kept) for scale, kept, _ in planner._curve_lengths(t1)] == [
+    # The 45 deg kick's b is the shortest follow-through allowed: no length shortens it.
+    # The forward and side kicks' are longer, and are shortened only after every run-up has
+    # been tried with all of it.
+    at_45 = table1_for(spec, 45.0)
+    assert at_45.b == spec.planning.min_follow_through_m
+    assert [(scale, kept) for scale, kept, _ in planner._curve_lengths(at_45)] == [
         (scale, True) for scale in scales]
     side = table1_for(spec, 90.0)
-    assert side.b > spec.planning.min_follow_through_m
-    assert [(scale, kept) for scale, kept, _ in planner._curve_lengths(side)] == [
-        (scale, True) for scale in scales] + [(scale, False) for scale in scales if scale < 1.0]
+    for longer in (t1, side):
+        assert longer.b > spec.planning.min_follow_through_m
+        assert [(scale, kept) for scale, kept, _ in planner._curve_lengths(longer)] == [
+            (scale, True) for scale in scales] + [(scale, False) for scale in scales if scale < 1.0]
+    # held to a minimum run-up (reposition.min_run_scale), the shorter scales are left out
+    held = [scale for scale, _, _ in planner._curve_lengths(side, min_run_scale=0.5)]
+    assert held and min(held) == 0.5 and set(held) == {s for s in scales if s >= 0.5}
     short = planner._shortened(side, 0.25, follow_through=False)
     assert short.a == pytest.approx(0.25 * side.a)
     assert short.b == pytest.approx(spec.planning.min_follow_through_m)
@@ -1439,6 +1444,20 @@ def test_where_no_run_up_fits_with_the_whole_follow_through_it_is_shortened_too(
     t1 = table1_for(spec, 90.0)
     assert spec.planning.min_follow_through_m <= plan.table1.b < t1.b and plan.table1.a < t1.a
     assert any("follow-through" in note and "kept" not in note for note in plan.notes)
+
+
+def test_a_kick_held_to_a_minimum_run_up_is_refused_where_only_a_shorter_one_fits(lean, spec):
+    """Toward +45 deg with the ball 15 cm ahead of the kicking foot and 8 cm toward the
+    support foot, only 35 % of the run-up fits; held to half of it, the kick is refused and
+    says so (the kick decision then walks: reposition.min_run_scale)."""
+    planner, posture, home = lean
+    ball = np.array([home[0, 3] + 0.15, home[1, 3] + 0.08, BALL_RADIUS])
+    t1 = table1_for(spec, 45.0)
+    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(45), t1)
+    assert not isinstance(plan, Refusal) and plan.table1.a < 0.5 * t1.a
+    held = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(45), t1,
+                        min_run_scale=0.5)
+    assert isinstance(held, Refusal) and "run-up shortened to 50%" in held.reason
 
 
 def test_the_kick_decision_records_the_foot_of_the_kick_played():

@@ -121,7 +121,7 @@ def test_a_swinging_power_entry_below_a_flat_one_is_refused(tmp_path):
     assert entry.endswith("}") and "sole_swing_deg" not in entry
     path = tmp_path / "kick.yaml"
     path.write_text(text.replace(entry, entry[:-1] + ", sole_swing_deg: 10.0}"))
-    with pytest.raises(ConfigError, match=r"kick.yaml: power\[1\]: the entry at 1 m sets sole_swing_deg \("):
+    with pytest.raises(ConfigError, match=r"kick.yaml: power\[2\]: the entry at 1 m sets sole_swing_deg \("):
         load(KickSpec, path)
 
 
@@ -260,11 +260,12 @@ def test_a_kick_refused_near_its_spot_walks_again_closer(spec):
     assert repo.retry_tolerance_m < repo.position_tolerance_m
     spot = ball_spot(repo, 45.0, "right")
 
-    def after_refusal(offset_m, walks=1, long_walked=False):
+    def after_refusal(offset_m, walks=1, long_walked=False, any_run_up=True):
         decision = KickOnce(45.0, None, "right", 0.4, 0.02, reposition=repo)
         decision.walks = [Reposition("right", spot, np.zeros(3))] * walks
         decision._kick_foot, decision._state = "right", "kick"
         decision._long_walked = long_walked
+        decision._any_run_up = any_run_up  # (held to a run-up: the next test)
         requests = []
         kick = SimpleNamespace(done=lambda: True, log=SimpleNamespace(refused="out of reach",
                                                                       plan=None))
@@ -289,6 +290,57 @@ def test_a_kick_refused_near_its_spot_walks_again_closer(spec):
     assert decision.finished
     with pytest.raises(ValueError, match="retry_tolerance_m"):
         repo.model_validate({**repo.model_dump(), "retry_tolerance_m": repo.position_tolerance_m})
+
+
+def test_a_kick_walks_rather_than_shorten_its_run_up_while_a_walk_can_help(spec):
+    """While walks are left, the kick is asked with reposition.min_run_scale; refused so where
+    no walk can help (the ball at its spot), it is asked again at once with any run-up, and
+    only that kick's refusal gives it up. After the last walk any run-up is asked for."""
+    from types import SimpleNamespace
+
+    from agent.kick_decision import KickOnce
+    from behaviors.kick.reposition import Reposition, ball_spot
+
+    repo = spec.reposition
+    assert 0.0 < repo.min_run_scale < 1.0
+    spot = ball_spot(repo, 45.0, "right")
+    ball = np.array([spot[0], spot[1], 0.042])
+
+    def kick_request(decision):
+        requests = []
+        behaviors = SimpleNamespace(current=SimpleNamespace(done=lambda: True),
+                                    request=lambda name, **kw: requests.append((name, kw)))
+        world = SimpleNamespace(time_s=9.0, ball=SimpleNamespace(
+            known=True, speed=0.0, position=ball, position_sigma_m=0.0),
+            orientation=SimpleNamespace(tilt=0.0), gyro_radps=np.zeros(3))
+        decision._seen_since, decision._steady_since = 0.0, 0.0
+        decision._settle(world, behaviors)
+        (name, arguments), = requests
+        assert name == "kick"
+        return arguments.get("min_run_scale")
+
+    def refused(decision):
+        requests = []
+        kick = SimpleNamespace(done=lambda: True, log=SimpleNamespace(refused="no path", plan=None))
+        behaviors = SimpleNamespace(current_name="kick", current=kick,
+                                    request=lambda name, **kw: requests.append((name, kw)))
+        world = SimpleNamespace(time_s=9.0, ball=SimpleNamespace(known=True, speed=0.0,
+                                                                 position=ball))
+        decision._after_kick(world, behaviors)
+        return requests
+
+    decision = KickOnce(45.0, None, "right", 0.4, 0.02, reposition=repo)
+    decision.walks = [Reposition("right", spot, np.zeros(3))]
+    decision._kick_foot = "right"
+    assert kick_request(decision) == repo.min_run_scale
+    assert refused(decision) == [] and not decision.finished  # no walk helps: ask again
+    assert kick_request(decision) is None
+    assert refused(decision)[-1][0] == "stand" and decision.finished
+    last = KickOnce(45.0, None, "right", 0.4, 0.02, reposition=repo)
+    last.walks = [Reposition("right", spot, np.zeros(3))] * repo.attempts
+    assert kick_request(last) is None
+    plain = KickOnce(45.0, None, "right", 0.4, 0.02)  # no reposition: no minimum
+    assert kick_request(plain) is None
 
 
 def test_a_given_spot_is_the_right_foots_and_mirrored_for_the_left(spec):

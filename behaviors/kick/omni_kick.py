@@ -80,7 +80,12 @@ class OmniKick(Behavior):
     # --- the computational part -----------------------------------------------------------
 
     def start(self, world: "WorldModel", direction_deg: float = 0.0,
-              distance_m: float | None = None, foot: str = "auto") -> None:
+              distance_m: float | None = None, foot: str = "auto",
+              min_run_scale: float | None = None) -> None:
+        """Plan the kick toward `direction_deg` (robot frame, deg) for `distance_m` (m; None:
+        Table 1's power) with `foot`, its run-up shortened to no less than `min_run_scale`
+        (None: as far as planning.run_scales go; a replan after the ball moved may always
+        shorten it fully), and start it, or refuse it with a reason (`log.refused`)."""
         if foot not in FOOT_CHOICES:
             raise ValueError(f"foot must be one of {FOOT_CHOICES}, got {foot!r}")
         if not math.isfinite(direction_deg):
@@ -89,6 +94,7 @@ class OmniKick(Behavior):
         self.plan = None
         self.stability.reset()
         self.distance_m = distance_m
+        self.min_run_scale = min_run_scale
         self.direction_robot = math.radians(direction_deg)
         self.table1 = self._table1_for("right")  # for the timing of the first plan
         self.start_joints = world.joint_angles.copy()
@@ -148,19 +154,23 @@ class OmniKick(Behavior):
         self.com_target = self.planner.com_target(support) + lean_to_spot
         self.lean = self.body.solve(support, lean_pelvis, self.home, self.start_joints,
                                     self.com_target, p.com_iterations, p.yaw_iterations)
-        plan = self._plan_for(ball)
+        plan = self._plan_for(ball, self.min_run_scale)
         if isinstance(plan, Refusal):
             return plan
-        self.plan = self.log.plan = self._on_its_own_timing(world, plan, assumed_s)
+        self.plan = self.log.plan = self._on_its_own_timing(world, plan, assumed_s,
+                                                            self.min_run_scale)
         return None
 
-    def _plan_for(self, ball_s: np.ndarray) -> KickPlan | Refusal:
-        """A plan from the Lean's posture for the ball at `ball_s` (S, m)."""
+    def _plan_for(self, ball_s: np.ndarray, min_run_scale: float | None = None
+                  ) -> KickPlan | Refusal:
+        """A plan from the Lean's posture for the ball at `ball_s` (S, m), its run-up no
+        shorter than `min_run_scale` of Table 1's (None: any run scale)."""
         return self.planner.plan(self.support, self.lean.pelvis, self.home, self.lean.joints,
-                                 ball_s, self._direction_in_s(), self.table1, self.com_target)
+                                 ball_s, self._direction_in_s(), self.table1, self.com_target,
+                                 min_run_scale)
 
     def _on_its_own_timing(self, world: "WorldModel", plan: KickPlan,
-                           assumed_s: float) -> KickPlan:
+                           assumed_s: float, min_run_scale: float | None = None) -> KickPlan:
         """`plan`, made for the ball predicted `assumed_s` from now, or, for a rolling ball whose
         prediction at the plan's own time to contact lies more than
         `contact_prediction_tolerance_m` away, the plan made again for that (if it can be)."""
@@ -169,7 +179,7 @@ class OmniKick(Behavior):
         if (world.ball.speed <= self.spec.planning.rest_speed_mps
                 or shift <= self.spec.planning.contact_prediction_tolerance_m):
             return plan
-        again = self._plan_for(self._ball_in_s(world, own_s))
+        again = self._plan_for(self._ball_in_s(world, own_s), min_run_scale)
         return plan if isinstance(again, Refusal) else again
 
     def _lean_to_spot(self, ball_s: np.ndarray) -> np.ndarray:

@@ -270,10 +270,12 @@ class KickPlanner:
 
     def plan(self, support: str, pelvis: np.ndarray, kick_sole: np.ndarray, joints: np.ndarray,
              ball: np.ndarray, direction: float, table1: Table1,
-             com_target: np.ndarray | None = None) -> KickPlan | Refusal:
+             com_target: np.ndarray | None = None,
+             min_run_scale: float | None = None) -> KickPlan | Refusal:
         """Plan a kick of the ball at `ball` (S, m) toward `direction` (rad, S) with the foot
         that is not `support`, from the pelvis and kicking sole poses given (S), the CoM kept
-        at `com_target` (S, m; default :meth:`com_target`)."""
+        at `com_target` (S, m; default :meth:`com_target`), the run-up shortened to no less
+        than `min_run_scale` of Table 1's (None: any of planning.run_scales)."""
         refusal = self._refuse_early(support, ball)
         if refusal is not None:
             return refusal
@@ -301,7 +303,7 @@ class KickPlanner:
         # Striking points that a face's shifts put at the same place (the heel is not shifted)
         # make the same plan: it is checked once.
         tried: set[tuple[float, ...]] = set()
-        for scale, follow_through, scaled in self._curve_lengths(table1):
+        for scale, follow_through, scaled in self._curve_lengths(table1, min_run_scale):
             for fo in candidates:
                 for shift in shifts:
                     shifted = scaled.model_copy(update={"strike_shift_m": shift})
@@ -338,7 +340,9 @@ class KickPlanner:
             reasons.append(f"the inner side strikes only kicks "
                            f"{self.spec.planning.side_face_min_deg:g} deg or more from the "
                            f"foot's axis")
-        return Refusal("no foot orientation gives a feasible path, even with the curve shortened "
+        shortened = ("even with the curve shortened" if min_run_scale is None else
+                     f"even with the run-up shortened to {min_run_scale:.0%}")
+        return Refusal(f"no foot orientation gives a feasible path, {shortened} "
                        "(full length: " + "; ".join(reasons) + ")")
 
     def _allowed_faces(self, candidates: list[float], direction: float, start_yaw: float,
@@ -352,15 +356,18 @@ class KickPlanner:
             return list(candidates)
         return [fo for fo in candidates if not math.isclose(wrap(fo), inner, abs_tol=1e-6)]
 
-    def _curve_lengths(self, table1: Table1) -> list[tuple[float, bool, Table1]]:
+    def _curve_lengths(self, table1: Table1, min_run_scale: float | None = None
+                       ) -> list[tuple[float, bool, Table1]]:
         """(run scale, whether the follow-through is kept, Table 1 shortened so) in the order
         the planner tries them: every scale of the run-up with the whole follow-through first, then the shorter
         scales with the follow-through shortened too (the reach the plan had before); lengths
         that give the same curve are tried once. Where `min_kick_duration_s` stops a shorter
         curve's phase from getting shorter, its foot goes slower: the faster lengths go first
         (a 0.1 s kick with a 25 % run-up and the whole follow-through was planned to meet the
-        ball at 0.82 m/s, with 75 % and the follow-through shortened at 1.15)."""
-        scales = self.spec.planning.run_scales
+        ball at 0.82 m/s, with 75 % and the follow-through shortened at 1.15). Scales below
+        `min_run_scale` are left out."""
+        scales = [scale for scale in self.spec.planning.run_scales
+                  if min_run_scale is None or scale >= min_run_scale - 1e-9]
         order = [(scale, True) for scale in scales] + [(scale, False) for scale in scales
                                                        if scale < 1.0]
         seen, lengths = set(), []
