@@ -1446,6 +1446,27 @@ def test_where_no_run_up_fits_with_the_whole_follow_through_it_is_shortened_too(
     assert any("follow-through" in note and "kept" not in note for note in plan.notes)
 
 
+def test_the_joint_speed_fit_solves_the_kick_phase_on_the_executed_kicks_branch(lean, spec):
+    """The fit to the joints' speed limits reads the Kick phase's joint path. Solved each on
+    its own, the samples near the start of the half run-up's curve (toward +30 deg, the ball
+    19 cm ahead of the kicking foot) took the leg's other branch, a step of 0.94 rad between
+    samples 1/40 of the phase apart that the executed kick never makes, and the plan kept
+    only 35 % of the run-up. Solved as the executed kick solves them
+    (HipYawPitch within its motor's reach, held at the checked values), the path is smooth,
+    starts at the checked HipYawPitch, and half the run-up is kept."""
+    from behaviors.kick.body import HIP_YAW_PITCH
+
+    planner, posture, home = lean
+    ball = np.array([home[0, 3] + 0.19, home[1, 3], BALL_RADIUS])
+    t1 = table1_for(spec, 30.0)
+    plan = planner.plan("left", posture.pelvis, home, posture.joints, ball, math.radians(30), t1)
+    assert not isinstance(plan, Refusal), plan.reason
+    assert plan.table1.a == pytest.approx(0.5 * t1.a)
+    path = planner._kick_joint_path(plan, posture.joints, 40)
+    assert np.abs(np.diff(path, axis=0)).max() < 0.1
+    assert path[0, HIP_YAW_PITCH] == pytest.approx(plan.planned_hip_yaw_pitch("kick", 0.0), abs=0.01)
+
+
 def test_a_kick_held_to_a_minimum_run_up_is_refused_where_only_a_shorter_one_fits(lean, spec):
     """Toward +45 deg with the ball 15 cm ahead of the kicking foot and 8 cm toward the
     support foot, only 35 % of the run-up fits; held to half of it, the kick is refused and

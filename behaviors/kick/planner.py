@@ -494,15 +494,32 @@ class KickPlanner:
 
     def _kick_joint_path(self, plan: KickPlan, joints: np.ndarray, steps: int) -> np.ndarray:
         """The joint angles (rad, steps + 1 rows) at `steps` equal shares of the Kick phase as
-        the plan times it: the IK along the curve."""
+        the plan times it: the IK along the curve, solved as the executed kick solves it.
+        HipYawPitch starts at rest at the checked value (the Raise holds the foot at the
+        curve's start), stays within what its motor reaches from the samples before
+        (:func:`hip_yaw_pitch_window`) and keeps to the checked postures' values where others
+        do no better. Solved each on its own, the samples could take the other branch of the
+        leg (HipYawPitch -0.6 rad against the checked 0.44, AnklePitch 2 rad away) for a few
+        samples: a jump the executed kick never makes, which refused the whole curve as
+        needing to be 10 times slower, or slowed its phase, and the plan then used a shorter
+        or slower curve (kicks toward +45 deg after a walk, bench kick)."""
         p = self.spec.planning
+        duration = plan.table1.duration_s
+        start = plan.planned_hip_yaw_pitch("kick", 0.0)
+        history = [] if start is None else [(-1.0, start), (0.0, start)]
         path = []
         for s in np.linspace(0.0, 1.0, steps + 1):
             t = plan.kick_parameter(float(s))
+            window = hip_yaw_pitch_window(history, float(s) * duration, self._yaw_speed,
+                                          p.hip_yaw_pitch_max_acceleration_radps2)
             posture = self.body.solve(plan.support, plan.kick_warm_start(t),
                                       plan.sole_on_kick_curve(t), joints,
                                       plan.com_target, p.com_iterations,
-                                      p.yaw_iterations, anchor=plan.strike_offset)
+                                      p.yaw_iterations, anchor=plan.strike_offset,
+                                      yaw_window=window,
+                                      yaw_hold=plan.planned_hip_yaw_pitch("kick", t))
+            if history:
+                history.append((float(s) * duration, float(posture.legs.hip_yaw_pitch)))
             path.append(posture.joints)
         return np.array(path)
 
