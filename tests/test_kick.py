@@ -1042,7 +1042,8 @@ def test_a_rolling_ball_is_planned_for_where_it_will_be_at_the_plans_own_contact
     speed, asked = 0.3, []
     monkeypatch.setattr(kick, "_ball_in_s", lambda world, ahead_s: np.array(
         [0.15 + speed * ahead_s, -0.05, BALL_RADIUS]))
-    monkeypatch.setattr(kick, "_plan_for", lambda ball: asked.append(ball) or "planned again")
+    monkeypatch.setattr(kick, "_plan_for",
+                        lambda ball, min_run_scale=None: asked.append(ball) or "planned again")
     rolling = SimpleNamespace(ball=SimpleNamespace(speed=speed))
     assert kick._on_its_own_timing(rolling, plan, assumed) == "planned again"
     assert asked[0][0] == pytest.approx(0.15 + speed * own)
