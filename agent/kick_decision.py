@@ -107,7 +107,10 @@ class KickOnce(KickDecision):
     `max_ball_sigma_m`, then kick toward `direction_deg` (robot frame) with `distance_m` and
     `foot`; stand again afterwards. With `reposition` (enabled), a kick refused from here is
     followed by a walk that puts the ball at a ball spot of the kicking foot, a new settle, and
-    the kick again (at most `reposition.attempts` walks). Steps: settle, kick, walk."""
+    the kick again (at most `reposition.attempts` walks). While walks are left the kick is
+    held to at least `reposition.min_run_scale` of its run-up; a kick refused so where no walk
+    can help is asked again at once with any run-up (`held_refusal`). Steps: settle, kick,
+    walk."""
 
     reposition: RepositionSpec | None = None
     walks: list[Reposition] = field(default_factory=list)  # the walks done before kicking
@@ -117,6 +120,9 @@ class KickOnce(KickDecision):
     _kick_foot: str | None = field(default=None, repr=False)
     _walk_target: np.ndarray | None = field(default=None, repr=False)  # a turning walk's (ball frame)
     _long_walked: bool = field(default=False, repr=False)  # the last walk went to the far kick's spot
+    # the refusal, held to reposition.min_run_scale, after which the kick was asked again
+    # with any run-up because no walk could help (None: none)
+    held_refusal: str | None = None
     # no walk can help any more: the kick may shorten its run-up fully (reposition.min_run_scale)
     _any_run_up: bool = field(default=False, repr=False)
 
@@ -185,10 +191,11 @@ class KickOnce(KickDecision):
                 walk = plan_reposition(self.reposition, world.ball.position,
                                        self._direction_now(), self._kick_foot or self.foot,
                                        tolerance_m=tolerance)
-        if walk is None and refused is not None and self._min_run_scale() is not None:
-            # refused for the run-up it was held to, and no walk can help: kick from here
+        if walk is None and refused is not None and kick.log.refused_held_run_up:
+            # refused with the run-up held to a minimum, and no walk can help: kick from here
             # with whatever run-up fits
             self._any_run_up = True
+            self.held_refusal = refused
             self._state = "settle"
             return
         if walk is None:
@@ -203,8 +210,8 @@ class KickOnce(KickDecision):
     def _min_run_scale(self) -> float | None:
         """The shortest run-up (share of Table 1's) the next kick request may plan: the
         reposition's `min_run_scale` while walks are left and a walk could help, after that
-        None (any). A run-up cut to a quarter or a third went 0.96 to 1.30 m where the whole
-        one went 1.09 to 1.22 (configs/kick.yaml reposition)."""
+        None (any). A run-up cut to a quarter or a third strayed by 8.5 % (rms) about its
+        cell's median, the whole one by 3.6 % (configs/kick.yaml reposition)."""
         spec = self.reposition
         if (spec is None or not spec.enabled or spec.min_run_scale is None or self._any_run_up
                 or len(self.walks) >= spec.attempts):
@@ -332,5 +339,6 @@ def reposition_summary(decision: KickOnce) -> dict:
             "walk_m": round(sum(w.distance_m for w in decision.walks), 4),
             "walk_s": round(decision.walk_s, 3),
             "first_refusal": decision.first_refusal,
+            "held_refusal": decision.held_refusal,
             "walk_foot": decision.walks[-1].foot if decision.walks else None}
 

@@ -8,7 +8,8 @@
 table1:
   a: 0.08
   # The follow-through: 7 cm (5 cm until the 25th session; the kicks from 45 deg on keep 5,
-  # table1_by_direction), the Kick phase 0.42 s (0.34) for the same speed in the cruise. The
+  # table1_by_direction), the Kick phase 0.42 s (0.34): about 7 % slower in the cruise, which
+  # keeps the default kick near 1.15 m (at the same speed, 0.392 s, it went 1.29 m). The
   # forward kick with the ball at (0.15, -0.05), no jitter, 20 sensor-noise seeds: std 48.7
   # mm with 5 cm, 26.2 mm with 5 cm and no camera calibration error, 26.0 mm with 7 cm; the
   # ball placed a few millimetres off spreads the kick only with the short follow-through
@@ -277,8 +278,11 @@ power:
   - {distance_m: 0.87, duration_s: 0.50, a: 0.08, b: 0.07}
   - {distance_m: 1.0, duration_s: 0.465, a: 0.08, b: 0.07}
   - {distance_m: 1.24, duration_s: 0.40, a: 0.08, b: 0.07}
-  # The plateau's fast end: the far kick's entry is interpolated from here (from 1.46 m at
-  # 0.32 s, 2.0 m asked went 1.76 m: `bench kick-power --seed 0`)
+  # The plateau (1.41 to 1.46 m from 0.18 to 0.32 s): its slow end for the requests below it
+  # (interpolated from 0.40 s straight to 0.18, 1.3 m would get 0.34 s, which goes about 1.41
+  # m), its fast end as the top, from which the far kick's entry is interpolated (from 1.46 m
+  # at 0.32 s, 2.0 m asked went 1.76 m: `bench kick-power --seed 0`).
+  - {distance_m: 1.44, duration_s: 0.32, a: 0.08, b: 0.07}
   - {distance_m: 1.45, duration_s: 0.18, a: 0.08, b: 0.07}
   # Farther: the forward kick optimised for distance (`optimize kick --objective distance
   # --budget 384 --seed 0`; `bench kick` #2 forward, 10 trials: 2.84 m, mean rest point

@@ -211,7 +211,7 @@ class PowerMeasuredWith(Strict):
 
     duration_s: float = Field(gt=0)
     a: float = Field(gt=0)
-    b: float = Field(gt=0)
+    b: float = Field(ge=0)
 
 
 class PowerAcross(Strict):
@@ -380,6 +380,14 @@ class KickSpec(Strict):
         if (self.time_law == "cruise") != (self.cruise_ramp is not None):
             raise ValueError("cruise_ramp: give it with time_law cruise, and only then "
                              f"(time_law is {self.time_law!r})")
+        return self
+
+    @model_validator(mode="after")
+    def _min_run_scale_among_the_run_scales(self) -> "KickSpec":
+        least = self.reposition.min_run_scale
+        if least is not None and not any(abs(s - least) < 1e-9 for s in self.planning.run_scales):
+            raise ValueError(f"reposition.min_run_scale: {least:g} is not one of "
+                             f"planning.run_scales {self.planning.run_scales}; expected one of them")
         return self
 
     @model_validator(mode="after")

@@ -42,8 +42,9 @@ ball_play:
   # Shots were all kicked at max_kick_distance_m: the far kick, which first walks to its own
   # spot and turns round the ball; in the default match (seed 0, tree 3c13fc8) its shots from
   # 1.2 to 2.6 m took 15 to 22 s from the decision to the kick. Kicked 1.2 times the distance
-  # to the target point, a shot from up to 1.27 m is the flat kick (configs/kick.yaml power:
-  # up to 1.53 m), from where the player stands (its distance's spread: up to 8% of it
+  # to the target point, a shot from up to 1.21 m is the flat kick (configs/kick.yaml power:
+  # up to 1.45 m forward since the 7 cm follow-through; 1.27 and 1.53 m before), from where
+  # the player stands (its distance's spread: up to 8% of it
   # forward and at +-45 deg in bench kick, more to the sides).
   shot_power_margin: 1.2
   shot_samples: 7
@@ -71,7 +72,8 @@ ball_play:
   # of the passer (the pass goes 0.2 m back); with 0.2 here the carry won by 3e-4 (bench pass,
   # 3 m at +-90 deg). Passes are preferred.
   dribble_utility: 0.18
-  # A carry rolls about as far as the flat-sole kick goes (1.53 m, configs/kick.yaml power;
+  # A carry rolls about as far as the flat-sole kick goes (1.45 m, configs/kick.yaml power;
+  # 1.53 m with the 5 cm follow-through;
   # 1.49 m with the smoothstep time law, 1.65 m until the motors' targets were interpolated
   # over the cycle): the keyframe kick has
   # one power and its carries roll 2.6 m toward the goal; with 0.8 m the omni team lost 0-4

@@ -1042,11 +1042,13 @@ def test_a_rolling_ball_is_planned_for_where_it_will_be_at_the_plans_own_contact
     speed, asked = 0.3, []
     monkeypatch.setattr(kick, "_ball_in_s", lambda world, ahead_s: np.array(
         [0.15 + speed * ahead_s, -0.05, BALL_RADIUS]))
-    monkeypatch.setattr(kick, "_plan_for",
-                        lambda ball, min_run_scale=None: asked.append(ball) or "planned again")
+    held = []
+    monkeypatch.setattr(kick, "_plan_for", lambda ball, min_run_scale=None: held.append(
+        min_run_scale) or asked.append(ball) or "planned again")
     rolling = SimpleNamespace(ball=SimpleNamespace(speed=speed))
-    assert kick._on_its_own_timing(rolling, plan, assumed) == "planned again"
+    assert kick._on_its_own_timing(rolling, plan, assumed, 0.5) == "planned again"
     assert asked[0][0] == pytest.approx(0.15 + speed * own)
+    assert held == [0.5]  # planned again with the first plan's minimum run-up
     asked.clear()
     at_rest = SimpleNamespace(ball=SimpleNamespace(speed=0.01))
     assert kick._on_its_own_timing(at_rest, plan, assumed) is plan and not asked
@@ -1482,6 +1484,22 @@ def test_a_kick_held_to_a_minimum_run_up_is_refused_where_only_a_shorter_one_fit
     assert isinstance(held, Refusal) and "run-up shortened to 50%" in held.reason
 
 
+def test_the_kicks_first_plan_passes_its_minimum_run_up_to_the_planner(lean, spec, body,
+                                                                     monkeypatch):
+    """OmniKick hands `min_run_scale` to KickPlanner.plan, and a refusal held so reaches the
+    kick's log (the kick decision walks, or asks again with any run-up, only then)."""
+    planner, posture, plan = _plan_at(lean, spec, (0.15, -0.05), 0.0)
+    kick = _kick_in_phase(spec, body, posture, None, Phase.LEAN, planner)
+    kick.table1, kick.home, kick.direction_robot = table1_for(spec, 0.0), lean[2], 0.0
+    kick.robot_in_s = np.eye(4)
+    got = []
+    monkeypatch.setattr(kick.planner, "plan", lambda *args, **kw: got.append(
+        args[8] if len(args) > 8 else kw.get("min_run_scale")) or Refusal("no", held_run_up=True))
+    assert kick._plan_for(np.array([0.15, -0.05, BALL_RADIUS]), 0.5).held_run_up
+    assert kick._plan_for(np.array([0.15, -0.05, BALL_RADIUS])).held_run_up
+    assert got == [0.5, None]
+
+
 def test_the_kick_decision_records_the_foot_of_the_kick_played():
     """KickOnce takes the kicking foot from the kick behavior's plan (the pass drill times its
     kick by that leg's first touch); a refused kick has no plan and leaves it unknown."""
@@ -1492,7 +1510,8 @@ def test_the_kick_decision_records_the_foot_of_the_kick_played():
     def after(plan, done):
         decision = KickOnce(0.0, None, "auto", 0.4, 0.02)
         decision._state = "kick"
-        kick = SimpleNamespace(log=SimpleNamespace(plan=plan, refused=None if plan else "no"),
+        kick = SimpleNamespace(log=SimpleNamespace(plan=plan, refused=None if plan else "no",
+                                                   refused_held_run_up=False),
                                done=lambda: done)
         behaviors = SimpleNamespace(current_name="kick", current=kick,
                                     request=lambda name, **kw: None)

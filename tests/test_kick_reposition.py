@@ -267,8 +267,8 @@ def test_a_kick_refused_near_its_spot_walks_again_closer(spec):
         decision._long_walked = long_walked
         decision._any_run_up = any_run_up  # (held to a run-up: the next test)
         requests = []
-        kick = SimpleNamespace(done=lambda: True, log=SimpleNamespace(refused="out of reach",
-                                                                      plan=None))
+        kick = SimpleNamespace(done=lambda: True, log=SimpleNamespace(
+            refused="out of reach", plan=None, refused_held_run_up=not any_run_up))
         behaviors = SimpleNamespace(current_name="kick", current=kick,
                                     request=lambda name, **kw: requests.append((name, kw)))
         world = SimpleNamespace(time_s=5.0, ball=SimpleNamespace(
@@ -319,9 +319,10 @@ def test_a_kick_walks_rather_than_shorten_its_run_up_while_a_walk_can_help(spec)
         assert name == "kick"
         return arguments.get("min_run_scale")
 
-    def refused(decision):
+    def refused(decision, held=True):
         requests = []
-        kick = SimpleNamespace(done=lambda: True, log=SimpleNamespace(refused="no path", plan=None))
+        kick = SimpleNamespace(done=lambda: True, log=SimpleNamespace(
+            refused="no path", plan=None, refused_held_run_up=held))
         behaviors = SimpleNamespace(current_name="kick", current=kick,
                                     request=lambda name, **kw: requests.append((name, kw)))
         world = SimpleNamespace(time_s=9.0, ball=SimpleNamespace(known=True, speed=0.0,
@@ -334,13 +335,30 @@ def test_a_kick_walks_rather_than_shorten_its_run_up_while_a_walk_can_help(spec)
     decision._kick_foot = "right"
     assert kick_request(decision) == repo.min_run_scale
     assert refused(decision) == [] and not decision.finished  # no walk helps: ask again
+    assert decision.held_refusal == "no path"
     assert kick_request(decision) is None
-    assert refused(decision)[-1][0] == "stand" and decision.finished
+    assert refused(decision, held=False)[-1][0] == "stand" and decision.finished
+    # a refusal the minimum did not cause (the ball unseen, at the support foot) is final
+    other = KickOnce(45.0, None, "right", 0.4, 0.02, reposition=repo)
+    other.walks, other._kick_foot = [Reposition("right", spot, np.zeros(3))], "right"
+    assert kick_request(other) == repo.min_run_scale
+    assert refused(other, held=False)[-1][0] == "stand" and other.finished
     last = KickOnce(45.0, None, "right", 0.4, 0.02, reposition=repo)
     last.walks = [Reposition("right", spot, np.zeros(3))] * repo.attempts
     assert kick_request(last) is None
     plain = KickOnce(45.0, None, "right", 0.4, 0.02)  # no reposition: no minimum
     assert kick_request(plain) is None
+
+
+def test_min_run_scale_must_be_one_of_the_run_scales(tmp_path, spec):
+    import yaml
+
+    data = spec.model_dump(mode="json", exclude_none=True)
+    data["reposition"]["min_run_scale"] = 0.6
+    path = tmp_path / "kick.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(ConfigError, match="min_run_scale: 0.6 is not one of planning.run_scales"):
+        load(KickSpec, path)
 
 
 def test_a_given_spot_is_the_right_foots_and_mirrored_for_the_left(spec):

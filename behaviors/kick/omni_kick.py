@@ -48,6 +48,8 @@ class KickLog:
     """What the kick did, cycle by cycle, for logs, plots and benchmarks."""
 
     refused: str | None = None
+    # the refusal came with the run-up held to start()'s min_run_scale: a shorter one might fit
+    refused_held_run_up: bool = False
     aborted: str | None = None
     replans: int = 0
     phases: list[tuple[float, str]] = field(default_factory=list)
@@ -85,7 +87,10 @@ class OmniKick(Behavior):
         """Plan the kick toward `direction_deg` (robot frame, deg) for `distance_m` (m; None:
         Table 1's power) with `foot`, its run-up shortened to no less than `min_run_scale`
         (None: as far as planning.run_scales go; a replan after the ball moved may always
-        shorten it fully), and start it, or refuse it with a reason (`log.refused`)."""
+        shorten it fully), and start it, or refuse it with a reason (`log.refused`). With
+        foot 'auto' the nearer foot is tried first, then the other, both held to the
+        minimum: the other foot may kick with its whole run-up where the nearer one would
+        have needed a short one."""
         if foot not in FOOT_CHOICES:
             raise ValueError(f"foot must be one of {FOOT_CHOICES}, got {foot!r}")
         if not math.isfinite(direction_deg):
@@ -111,6 +116,7 @@ class OmniKick(Behavior):
             refusal = self._plan_first(world, foot)
         if refusal is not None:
             self.log.refused = refusal.reason
+            self.log.refused_held_run_up = refusal.held_run_up
             self.phase = Phase.DONE
             return
         self._enter(Phase.LEAN, world.time_s)
@@ -130,13 +136,14 @@ class OmniKick(Behavior):
             kicking_feet = [nearer, other(nearer)]
         else:
             kicking_feet = [foot]
-        reasons = []
+        reasons, held = [], False
         for kicking in kicking_feet:
             refusal = self._plan_with_support(world, other(kicking))
             if refusal is None:
                 return None
             reasons.append(f"{kicking} foot: {refusal.reason}")
-        return Refusal("; ".join(reasons))
+            held = held or refusal.held_run_up
+        return Refusal("; ".join(reasons), held_run_up=held)
 
     def _plan_with_support(self, world: "WorldModel", support: str) -> Refusal | None:
         p = self.spec.planning

@@ -32,9 +32,11 @@ TOUCHES_BALL = "would touch the ball before the kick"
 
 @dataclass(frozen=True)
 class Refusal:
-    """The kick cannot be done from here, and why."""
+    """The kick cannot be done from here, and why; `held_run_up`: the planner was held to a
+    minimum run-up (`min_run_scale`) and left shorter ones untried."""
 
     reason: str
+    held_run_up: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -340,10 +342,12 @@ class KickPlanner:
             reasons.append(f"the inner side strikes only kicks "
                            f"{self.spec.planning.side_face_min_deg:g} deg or more from the "
                            f"foot's axis")
-        shortened = ("even with the curve shortened" if min_run_scale is None else
-                     f"even with the run-up shortened to {min_run_scale:.0%}")
+        held = min_run_scale is not None and any(
+            scale < min_run_scale - 1e-9 for scale in self.spec.planning.run_scales)
+        shortened = (f"even with the run-up shortened to {min_run_scale:.0%}" if held else
+                     "even with the curve shortened")
         return Refusal(f"no foot orientation gives a feasible path, {shortened} "
-                       "(full length: " + "; ".join(reasons) + ")")
+                       "(full length: " + "; ".join(reasons) + ")", held_run_up=held)
 
     def _allowed_faces(self, candidates: list[float], direction: float, start_yaw: float,
                        support: str) -> list[float]:

@@ -7,7 +7,8 @@ distance asked.
   beyond the last entry it is held.
 * Power: a requested rolling distance picks the forward kick's duration and curve lengths a
   and b by linear interpolation in the calibration table (`power`, measured by
-  `run_agent.py bench kick-power`); another direction's values are scaled by the same ratios.
+  `run_agent.py bench kick-power`); another direction's values are scaled by the ratios of
+  those values to the Table 1 the table was measured with.
   An entry may also set Table 1 values of the forward kick (heights, striking point, sole
   swing: a kick optimised for distance). Such entries count with a weight that falls from 1 at
   0 deg to 0 at the first `table1_by_direction` entry: a kick across the body takes its power
@@ -24,7 +25,7 @@ from configs.kick_schema import POWER_SET_KEYS, KickSpec, PowerPoint, Table1
 
 NUMERIC = ("a", "b", "hP0", "hP1", "hP2", "hP3", "duration_s", "strike_shift_m", "sole_swing_deg",
            "aim_offset_deg")
-POWER_KEYS = ("duration_s", "a", "b")  # scaled by the forward kick's ratios
+POWER_KEYS = ("duration_s", "a", "b")  # scaled by a calibration's ratios (table1_for)
 
 
 def table1_for_distance(table1: Table1, power: list[PowerPoint], distance_m: float) -> Table1:

@@ -107,6 +107,14 @@ def calibrate(args, bench) -> dict:
         spec = base.model_copy(update={"power": table})
         dump(spec, args.out)
         print(f"wrote {args.out}")
+        dropped = [p.distance_m for p in base.power if not p.flat]
+        if dropped:
+            print(f"note: the entries of {args.params or 'configs/kick.yaml'} that set more than the "
+                  f"power ({', '.join(f'{d:g} m' for d in dropped)}) are not in the file: add "
+                  f"them back beyond the fitted table, and set reposition.long_kick.beyond_m")
+        print("note: " + ("power_across (the kicks across the body) is kept as it was"
+                          if base.power_across is not None else
+                          "without power_across the kicks across the body take this table too"))
     return {"sweep": [{"duration_s": d, "mean_distance_m": round(m, 3)} for d, m in sweep],
             "power_table": [p.model_dump() for p in table]}
 
