@@ -14,8 +14,11 @@ table1:
   # mm with 5 cm, 26.2 mm with 5 cm and no camera calibration error, 26.0 mm with 7 cm; the
   # ball placed a few millimetres off spreads the kick only with the short follow-through
   # (why is a guess: the foot pushes the ball about 4.6 cm, and cruises 3.9 cm after
-  # contact with 5 cm). bench kick's forward cells, seed 0: 19.6 / 32.1 / 27.5 mm per axis
-  # against 50 / 34 / 34 with 5 cm (tree 6dab470).
+  # contact with 5 cm). bench kick's forward cells from #1 / #2 / #3 per axis, seeds 0, 1, 2:
+  # 39 / 28 / 28, 46 / 35 / 28, 36 / 23 / 19 mm against 50 / 34 / 34, 41 / 40 / 35, 58 / 43 /
+  # 47 with 5 cm (trees 01d8620, 6dab470); a tree whose plans differed by a fraction of a
+  # millisecond gave 20 / 32 / 28 on seed 0: the ball's roll spreads a kick too
+  # (configs/sim.yaml, ball).
   b: 0.07
   hP0: 0.06
   hP1: 0.04
