@@ -210,7 +210,7 @@ class KickOnce(KickDecision):
     def _min_run_scale(self) -> float | None:
         """The shortest run-up (share of Table 1's) the next kick request may plan: the
         reposition's `min_run_scale` while walks are left and a walk could help, after that
-        None (any). A run-up cut to a quarter or a third strayed by 8.5 % (rms) about its
+        None (any). A run-up cut to a quarter or a third strayed by 8.6 % (rms) about its
         cell's median, the whole one by 3.6 % (configs/kick.yaml reposition)."""
         spec = self.reposition
         if (spec is None or not spec.enabled or spec.min_run_scale is None or self._any_run_up

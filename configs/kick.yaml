@@ -16,9 +16,9 @@ table1:
   # (why is a guess: the foot pushes the ball about 4.6 cm, and cruises 3.9 cm after
   # contact with 5 cm). bench kick's forward cells from #1 / #2 / #3 per axis, seeds 0, 1, 2:
   # 39 / 28 / 28, 46 / 35 / 28, 36 / 23 / 19 mm against 50 / 34 / 34, 41 / 40 / 35, 58 / 43 /
-  # 47 with 5 cm (trees 01d8620, 6dab470); a tree whose plans differed by a fraction of a
-  # millisecond gave 20 / 32 / 28 on seed 0: the ball's roll spreads a kick too
-  # (configs/sim.yaml, ball).
+  # 47 with 5 cm (trees 01d8620, 6dab470); b79ade3, whose plans differed from these by up to
+  # 1.2 ms, gave 20 / 32 / 28 on seed 0: the ball's roll spreads a kick too (configs/sim.yaml,
+  # ball).
   b: 0.07
   hP0: 0.06
   hP1: 0.04
@@ -281,7 +281,8 @@ power:
   - {distance_m: 0.87, duration_s: 0.50, a: 0.08, b: 0.07}
   - {distance_m: 1.0, duration_s: 0.465, a: 0.08, b: 0.07}
   - {distance_m: 1.24, duration_s: 0.40, a: 0.08, b: 0.07}
-  # The plateau (1.41 to 1.46 m from 0.18 to 0.32 s): its slow end for the requests below it
+  # The plateau (1.41 to 1.46 m from 0.18 to 0.32 s): its slow end (1.46 m, entered as 1.44
+  # so that the distances increase) for the requests below it
   # (interpolated from 0.40 s straight to 0.18, 1.3 m would get 0.34 s, which goes about 1.41
   # m), its fast end as the top, from which the far kick's entry is interpolated (from 1.46 m
   # at 0.32 s, 2.0 m asked went 1.76 m: `bench kick-power --seed 0`).
@@ -382,7 +383,7 @@ reposition:
   # A kick walks to its spot rather than shorten its run-up below this share (planning.
   # run_scales), while walks are left and a walk can help; then any run-up. Over bench kick's
   # 450 kicks (seeds 0 to 2, tree 6dab470), the distances about the median of the whole
-  # run-up's kicks of the same cell: rms 8.5 % for 25 and 35 % (14 kicks, -16 to +13 %), 6.3 %
+  # run-up's kicks of the same cell: rms 8.6 % for 25 and 35 % (14 kicks, -16 to +13 %), 6.3 %
   # for 50 % (25), 5.3 % for 75 % (50), 3.6 % for the whole (281). Refusing the short ones
   # outright (run_scales down to 0.5) lost a cell: a kick refused after its three walks.
   min_run_scale: 0.5

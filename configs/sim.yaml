@@ -59,7 +59,7 @@ ball:
   # 29 / 27 mm, starts along x / y), and the robots' contacts share the threshold
   # (docs/measurements.md, 20th session). In bench kick, kicks that left the foot within 0.5 %
   # of the same speed rolled 2.6 % apart (std of 33 such pairs between two trees, 25th
-  # session): about 22 mm of a kick's spread at 1.15 m.
+  # session): an estimate of about 22 mm of a kick's spread at 1.15 m.
 
 sensors:
   enabled: true              # false switches every noise source off, for debugging
