@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from configs.kick_schema import POWER_SET_KEYS, KickSpec, PowerPoint, Table1
+from configs.kick_schema import POWER_SET_KEYS, KickSpec, PowerMeasuredWith, PowerPoint, Table1
 
 NUMERIC = ("a", "b", "hP0", "hP1", "hP2", "hP3", "duration_s", "strike_shift_m", "sole_swing_deg",
            "aim_offset_deg")
@@ -79,13 +79,14 @@ def table1_for(spec: KickSpec, inward_deg: float, distance_m: float | None = Non
     return table1.model_copy(update=update)
 
 
-def _ratio(point: Table1, measured_with, key: str) -> float:
+def _ratio(point: Table1, measured_with: Table1 | PowerMeasuredWith, key: str) -> float:
     """How much a power point scales Table 1's `key` (1 where the calibration's value is 0)."""
     reference = getattr(measured_with, key)
     return getattr(point, key) / reference if reference > 0 else 1.0
 
 
-def _across_calibration(spec: KickSpec, distance_m: float) -> tuple[Table1, object]:
+def _across_calibration(spec: KickSpec, distance_m: float
+                        ) -> tuple[Table1, Table1 | PowerMeasuredWith]:
     """The flat-sole calibration's values for `distance_m` and the Table 1 it was measured
     with: `power_across` when the spec has one (the forward kick's own table then serves the
     forward kick only), else the flat entries of `power`, measured with `table1`."""
