@@ -910,11 +910,12 @@ def test_the_sole_swing_lets_the_foot_strike_faster_within_the_joint_speed_limit
     speeds = {}
     for swing in (0.0, 30.0):
         t1 = table1_for(spec, 0.0).model_copy(update={"duration_s": 0.1, "sole_swing_deg": swing})
-        # (0.14 m ahead, where the flat kick's curve keeps half its run-up: from 0.15 m it is
-        # shortened to 35 %, a run-up too short to reach the phase's speed, since shortening
-        # keeps the follow-through)
+        # (0.14 m ahead and 7 cm outward, where the flat kick's curve keeps half its run-up:
+        # at 6 cm, since the joint-speed fit solves the executed kick's branch (6224cfa), it
+        # is shortened to 35 %, a run-up too short to reach the phase's speed, since
+        # shortening keeps the follow-through)
         plan = planner.plan("left", posture.pelvis, home, posture.joints,
-                            np.array([0.14, -0.06, BALL_RADIUS]), 0.0, t1)
+                            np.array([0.14, -0.07, BALL_RADIUS]), 0.0, t1)
         assert not isinstance(plan, Refusal), plan.reason
         if swing == 0.0:
             assert plan.table1.a >= 0.5 * t1.a - 1e-9
