@@ -121,10 +121,8 @@ class KickOnce(KickDecision):
     _walk_target: np.ndarray | None = field(default=None, repr=False)  # a turning walk's (ball frame)
     _long_walked: bool = field(default=False, repr=False)  # the last walk went to the far kick's spot
     # the refusal, held to reposition.min_run_scale, after which the kick was asked again
-    # with any run-up because no walk could help (None: none)
+    # with any run-up because no walk could help (None: none; once set, any run-up)
     held_refusal: str | None = None
-    # no walk can help any more: the kick may shorten its run-up fully (reposition.min_run_scale)
-    _any_run_up: bool = field(default=False, repr=False)
 
     def decide(self, world: WorldModel, behaviors: BehaviorManager) -> None:
         self._track_heading(world)
@@ -154,8 +152,9 @@ class KickOnce(KickDecision):
         arguments = {"direction_deg": self._direction_now(), "foot": self._kick_foot or self.foot}
         if self.distance_m is not None:
             arguments["distance_m"] = self.distance_m
-        if self._min_run_scale() is not None:
-            arguments["min_run_scale"] = self._min_run_scale()
+        min_run_scale = self._min_run_scale()
+        if min_run_scale is not None:
+            arguments["min_run_scale"] = min_run_scale
         behaviors.request("kick", **arguments)
         if self.kick_time_s is None:
             self.kick_time_s = world.time_s
@@ -194,7 +193,6 @@ class KickOnce(KickDecision):
         if walk is None and refused is not None and kick.log.refused_held_run_up:
             # refused with the run-up held to a minimum, and no walk can help: kick from here
             # with whatever run-up fits
-            self._any_run_up = True
             self.held_refusal = refused
             self._state = "settle"
             return
@@ -213,8 +211,8 @@ class KickOnce(KickDecision):
         None (any). A run-up cut to a quarter or a third strayed by 8.6 % (rms) about its
         cell's median, the whole one by 3.6 % (configs/kick.yaml reposition)."""
         spec = self.reposition
-        if (spec is None or not spec.enabled or spec.min_run_scale is None or self._any_run_up
-                or len(self.walks) >= spec.attempts):
+        if (spec is None or not spec.enabled or spec.min_run_scale is None
+                or self.held_refusal is not None or len(self.walks) >= spec.attempts):
             return None
         return spec.min_run_scale
 

@@ -265,7 +265,8 @@ def test_a_kick_refused_near_its_spot_walks_again_closer(spec):
         decision.walks = [Reposition("right", spot, np.zeros(3))] * walks
         decision._kick_foot, decision._state = "right", "kick"
         decision._long_walked = long_walked
-        decision._any_run_up = any_run_up  # (held to a run-up: the next test)
+        if any_run_up:  # asked again with any run-up already (held to one: the next test)
+            decision.held_refusal = "held"
         requests = []
         kick = SimpleNamespace(done=lambda: True, log=SimpleNamespace(
             refused="out of reach", plan=None, refused_held_run_up=not any_run_up))
