@@ -169,7 +169,13 @@ class BallSpec(Strict):
     radius: float = Field(gt=0)
     mass: float = Field(gt=0)
     lateral_friction: float = Field(ge=0)
-    rolling_friction: float = Field(ge=0)
+    ground_contact: Literal["bullet", "own"] = Field(
+        default="bullet", description="who computes the ball-ground contact: Bullet's collision "
+        "(with rolling_friction) or sim/ball_ground.py (with rolling_resistance)")
+    rolling_friction: float = Field(ge=0, description="Bullet's, a lever arm (m)")
+    rolling_resistance: float = Field(
+        default=0.0, ge=0, description="the own contact's coefficient: a torque of c N r "
+        "against the rolling")
     spinning_friction: float = Field(ge=0)
     restitution: float = Field(ge=0, le=1)
     linear_damping: float = Field(ge=0)
@@ -183,6 +189,12 @@ class BallSpec(Strict):
         if (self.contact_stiffness_npm is None) != (self.contact_damping_ratio is None):
             raise ValueError("contact_stiffness_npm and contact_damping_ratio: expected both "
                              "(a soft contact) or neither (the rigid one)")
+        if self.ground_contact == "own" and self.contact_stiffness_npm is None:
+            raise ValueError("ground_contact own: expected contact_stiffness_npm and "
+                             "contact_damping_ratio (its spring and damper)")
+        if self.ground_contact == "own" and self.rolling_friction != 0.0:
+            raise ValueError("ground_contact own: rolling_friction is Bullet's and unused; "
+                             "expected 0 (the own contact's is rolling_resistance)")
         return self
 
     @property

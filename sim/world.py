@@ -13,6 +13,7 @@ import numpy as np
 import pybullet as pb
 
 from configs.schema import FieldSpec, RobotBody, SimSpec
+from sim.ball_ground import BallGroundContact
 from sim.robot import SimRobot
 from world_model.field import FieldGeometry
 
@@ -84,6 +85,10 @@ class SimWorld:
             self._build_goal(side)
         self._build_flags()
         self.ball_id = self._build_ball()
+        self.ball_ground: BallGroundContact | None = None
+        if sim.ball.ground_contact == "own":
+            self.ball_ground = BallGroundContact(c, self.ball_id, self.ground_id, sim.ball,
+                                                 sim.physics.gravity, sim.physics.time_step_s)
 
     # --- building the pitch ---------------------------------------------------------------
 
@@ -207,6 +212,8 @@ class SimWorld:
         for k in range(steps):
             for robot in self.robots:
                 robot.apply_motors((k + 1) / steps)
+            if self.ball_ground is not None:
+                self.ball_ground.apply()
             pb.stepSimulation(physicsClientId=self.client)
             for robot in self.robots:
                 robot.sample_gyro()

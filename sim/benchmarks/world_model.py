@@ -43,6 +43,7 @@ ROUTE_FRACTIONS = [(-2 / 3, -0.5), (2 / 3, -0.5), (2 / 3, 0.5), (-2 / 3, 0.5)]
 RELOCALISED_M, RELOCALISED_DEG, RELOCALISED_HOLD_S = 0.10, 5.0, 1.0
 STOP_BEFORE_BEAM_S = 1.5
 ROLL_SPEEDS = (0.3, 0.8, 1.5, 2.5, 4.0, 6.0)
+MAX_ROLL_CYCLES = 6000  # 120 s: a 6 m/s ball on the shipped pitch stops well within it
 TABLE_KNOTS = (0.0, 0.05, 0.1, 0.2, 0.3, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0)
 
 
@@ -316,9 +317,11 @@ def measure_ball(args) -> dict:
     for v0 in ROLL_SPEEDS:
         world.place_ball((-4.0, -2.0), (0.8 * v0, 0.6 * v0))
         path = []
-        for _ in range(800):
+        while len(path) < MAX_ROLL_CYCLES:
             world.step_cycle()
             path.append(world.ball_position()[:2].copy())
+            if len(path) > 10 and np.linalg.norm(world.ball_velocity()) < 1e-3:
+                break  # at rest
         path = np.array(path)
         s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])
         v = np.gradient(s, cycle)
