@@ -268,58 +268,63 @@ planning:
 # Kick power: a requested distance picks the Kick phase's duration and the curve lengths by
 # linear interpolation in this table: the points of `run_agent.py bench kick-power --calibrate
 # --params P` (P: this file), seed 0, 5 kicks per duration, from position #2 toward 0 deg,
-# with table1's 7 cm follow-through: 1.31/1.45/1.45/1.41/1.46/1.24/0.87/0.37/0.26/0.19 m at
+# with table1's 7 cm follow-through, on the own ball-ground contact (configs/sim.yaml; 26th
+# session): 1.41/1.57/1.56/1.50/1.57/1.23/0.82/0.50/0.31/0.20 m at
 # 0.14/0.18/0.22/0.26/0.32/0.40/0.50/0.65/0.85/1.10 s; 0.5 and 1.0 m are its fit's
-# interpolations. Below 0.32 s the distance no longer grows with a flat sole (the planner
-# slows a faster Kick phase for the joints' speed limits; a guess, not checked): 1.41 to 1.46
-# m from 0.18 to 0.32 s; farther kicks swing the sole (last entry), up to 45 deg from
-# straight ahead.
-# (With the 5 cm follow-through the sweep went 1.49/1.53/1.44/1.26/1.19/0.98/0.58/0.30 m at
-# 0.14 to 0.65 s: power_across, below.)
+# interpolations (on Bullet's contact: 1.31/1.45/1.45/1.41/1.46/1.24/0.87/0.37/0.26/0.19 m).
+# Below 0.32 s the distance no longer grows with a flat sole (the planner slows a faster Kick
+# phase for the joints' speed limits; a guess, not checked); farther kicks swing the sole
+# (the last entries), up to 45 deg from straight ahead.
+# (With the 5 cm follow-through the sweep went 1.88/1.73/1.67/1.33/1.19/0.94/0.62/0.39/0.25/0.15
+# m at 0.14 to 1.10 s: power_across, below.)
 power:
-  - {distance_m: 0.5, duration_s: 0.611, a: 0.08, b: 0.07}
-  - {distance_m: 0.87, duration_s: 0.50, a: 0.08, b: 0.07}
-  - {distance_m: 1.0, duration_s: 0.465, a: 0.08, b: 0.07}
-  - {distance_m: 1.24, duration_s: 0.40, a: 0.08, b: 0.07}
-  # The plateau (1.41 to 1.46 m from 0.18 to 0.32 s): its slow end (1.46 m, entered as 1.44
-  # so that the distances increase) for the requests below it
-  # (interpolated from 0.40 s straight to 0.18, 1.3 m would get 0.34 s, which goes about 1.41
-  # m), its fast end as the top, from which the far kick's entry is interpolated (from 1.46 m
-  # at 0.32 s, 2.0 m asked went 1.76 m: `bench kick-power --seed 0`).
-  - {distance_m: 1.44, duration_s: 0.32, a: 0.08, b: 0.07}
-  - {distance_m: 1.45, duration_s: 0.18, a: 0.08, b: 0.07}
-  # Farther: the forward kick optimised for distance (`optimize kick --objective distance
-  # --budget 384 --seed 0`; `bench kick` #2 forward, 10 trials: 2.84 m, mean rest point
-  # -0.5 deg off, no fall; with the Kick phase slowed only where a limit binds, one kick
-  # each from (0.15, -0.05) with seeds 0 to 2: 2.85, 2.68, 2.93 m). It swings the sole by
-  # 35 deg and strikes lower; that change to Table 1 fades out toward 45 deg.
-  # Its aim is not calibrated (aim_offset_deg 0: the offsets of Table 1 were fitted on the flat-sole kick).
-  # Optimised again when the motors' targets came to be interpolated over the cycle (the one
-  # before, 0.144 s, went 2.61 / 2.77 / 2.68 m, seeds 0 to 2): `optimize kick --objective
-  # distance --budget 192 --seed 0`, started from it (a copy of this file with it, at 0.125 s,
-  # as table1) with configs/optimize.yaml's sigma0 at 0.1, 240 rollouts; on the 8 common
-  # rollouts of its selection 2.93 m against 2.74 m, errors within 1.2 deg.
-  # With the cruise time law its 0.117 s went 2.85 / 2.62 m (`kick --ball 0.15,-0.05
-  # --direction 0 --distance 2.9 --no-walk --seed K`, K = 0, 1); 0.09 s: 3.01 / 3.04 m (0.08:
-  # 3.02 / 2.88).
-  - {distance_m: 2.9, duration_s: 0.09, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
+  - {distance_m: 0.5, duration_s: 0.648, a: 0.08, b: 0.07}
+  - {distance_m: 0.82, duration_s: 0.50, a: 0.08, b: 0.07}
+  - {distance_m: 1.0, duration_s: 0.457, a: 0.08, b: 0.07}
+  - {distance_m: 1.23, duration_s: 0.40, a: 0.08, b: 0.07}
+  # The plateau (1.50 to 1.57 m from 0.18 to 0.32 s): its slow end (1.57 m, entered as 1.56
+  # so that the distances increase) for the requests below it, its fast end as the top, from
+  # which the far kick's entries are interpolated.
+  - {distance_m: 1.56, duration_s: 0.32, a: 0.08, b: 0.07}
+  - {distance_m: 1.57, duration_s: 0.18, a: 0.08, b: 0.07}
+  # Between the plateau and the far kick (last entry) the values are interpolated, and the
+  # distance does not follow linearly: with only those two, 2.0/2.5/3.0/3.5/4.5/6.0 m asked
+  # went 1.87/2.23/2.30/2.37/2.78/4.70 m (`kick --ball 0.15,-0.05 --direction 0 --distance D
+  # --no-walk --seed 0`, one kick each). These entries are the values of four of those
+  # requests, at the distances they went.
+  - {distance_m: 1.87, duration_s: 0.1735, a: 0.0775, b: 0.0698, hP0: 0.0576, hP1: 0.0391, hP2: 0.0402, hP3: 0.0519, strike_shift_m: -0.0013, sole_swing_deg: 2.52, aim_offset_deg: -0.1113}
+  - {distance_m: 2.23, duration_s: 0.1659, a: 0.0747, b: 0.0695, hP0: 0.0548, hP1: 0.038, hP2: 0.0405, hP3: 0.0541, strike_shift_m: -0.0028, sole_swing_deg: 5.45, aim_offset_deg: -0.1011}
+  - {distance_m: 2.78, duration_s: 0.1355, a: 0.0632, b: 0.0685, hP0: 0.0437, hP1: 0.0336, hP2: 0.0415, hP3: 0.0629, strike_shift_m: -0.0089, sole_swing_deg: 17.17, aim_offset_deg: -0.0606}
+  - {distance_m: 4.7, duration_s: 0.1127, a: 0.0546, b: 0.0678, hP0: 0.0353, hP1: 0.0303, hP2: 0.0422, hP3: 0.0695, strike_shift_m: -0.0135, sole_swing_deg: 25.97, aim_offset_deg: -0.0302}
+  # The forward kick optimised for distance (`optimize kick --objective distance --budget 384
+  # --seed 0`, then `--budget 192` from it when the motors' targets came to be interpolated
+  # over the cycle; 0.09 s with the cruise time law). It swings the sole by 35 deg and strikes
+  # lower; that change to Table 1 fades out toward 45 deg. Its aim is not calibrated
+  # (aim_offset_deg 0: the offsets of Table 1 were fitted on the flat-sole kick). On the own
+  # ball-ground contact it went 7.27 / 7.84 / 7.37 m (`kick --ball 0.15,-0.05 --direction 0
+  # --distance 7.49 --no-walk --seed K`, K = 0, 1, 2; errors -0.9 / -0.5 / -0.7 deg); on
+  # Bullet's, 3.01 / 3.04 m (seeds 0, 1).
+  - {distance_m: 7.49, duration_s: 0.09, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
 
 # The power of kicks across the body (taken with a weight rising from 0 at 0 deg to 1 at 45,
 # behaviors/kick/power.py): the forward kick's flat-sole calibration with the 5 cm
 # follow-through that the kicks from 45 deg on keep (table1_by_direction), scaled by its
-# ratios to the Table 1 it was measured with. (`bench kick-power --calibrate`, seed 0, cruise
-# time law: 1.49/1.53/1.44/1.26/1.19/0.98/0.58/0.30 m at 0.14/0.18/0.22/0.26/0.32/0.40/0.50/0.65
-# s; its fit put 0.5 m at 0.541 s, which went 0.42 m; 0.52 s, set by hand between the sweep's
-# points, 0.49 m.) The kicks across the body were never calibrated on their own.
+# ratios to the Table 1 it was measured with (`bench kick-power --calibrate --params P`, P this
+# file with table1's b 0.05 and duration 0.34 s, seed 0, on the own ball-ground contact:
+# 1.88/1.73/1.67/1.33/1.19/0.94/0.62/0.39/0.25/0.15 m at
+# 0.14/0.18/0.22/0.26/0.32/0.40/0.50/0.65/0.85/1.10 s; the table stops at 0.18 s, as on
+# Bullet's contact, where it went 1.49/1.53/1.44/1.26/1.19/0.98/0.58/0.30 m at 0.14 to 0.65
+# s). The kicks across the body were never calibrated on their own.
 power_across:
   measured_with: {duration_s: 0.34, a: 0.08, b: 0.05}
   points:
-    - {distance_m: 0.5, duration_s: 0.52, a: 0.08, b: 0.05}
-    - {distance_m: 1.0, duration_s: 0.394, a: 0.08, b: 0.05}
+    - {distance_m: 0.5, duration_s: 0.578, a: 0.08, b: 0.05}
+    - {distance_m: 0.62, duration_s: 0.50, a: 0.08, b: 0.05}
+    - {distance_m: 0.94, duration_s: 0.40, a: 0.08, b: 0.05}
     - {distance_m: 1.19, duration_s: 0.32, a: 0.08, b: 0.05}
-    - {distance_m: 1.26, duration_s: 0.26, a: 0.08, b: 0.05}
-    - {distance_m: 1.44, duration_s: 0.22, a: 0.08, b: 0.05}
-    - {distance_m: 1.53, duration_s: 0.18, a: 0.08, b: 0.05}
+    - {distance_m: 1.33, duration_s: 0.26, a: 0.08, b: 0.05}
+    - {distance_m: 1.67, duration_s: 0.22, a: 0.08, b: 0.05}
+    - {distance_m: 1.73, duration_s: 0.18, a: 0.08, b: 0.05}
 
 # Not in the paper: a kick refused from here for where the ball lies (outside the single-support
 # workspace for the direction asked: `behaviors/kick/reposition.py`) is done after a short walk
@@ -403,7 +408,7 @@ reposition:
   # kick each, from (0.15, -0.05) 2.94 m, (0.145, -0.045) 2.92, (0.15, -0.06) 2.96, (0.14,
   # -0.05) 2.70, but from the flat kick's spot (0.16, -0.06) 2.30 and (0.175, -0.06) 1.90 m.
   long_kick:
-    beyond_m: 1.45              # the flat-sole kick's farthest (power; checked on loading)
+    beyond_m: 1.57              # the flat-sole kick's farthest (power; checked on loading)
     within_deg: 10.0
     turn_to_deg: 0.0
     ball_spot: [0.15, -0.05]

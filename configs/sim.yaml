@@ -29,37 +29,45 @@ ground: {lateral_friction: 1.0, restitution: 0.0}
 foot: {lateral_friction: 1.0, restitution: 0.0}
 goal_post: {lateral_friction: 0.5, restitution: 0.6}
 
-# The RoboCup 3D Simulation League ball. Rolling friction (PyBullet's, in metres of lever arm)
-# makes a rolling ball slow down and stop; damping stands for air drag.
+# The RoboCup 3D Simulation League ball. Its contact with the ground is our own
+# (sim/ball_ground.py: a spring and damper, Coulomb friction, rolling resistance), not
+# Bullet's; its contacts with robots and goal posts are Bullet's soft contact below.
+# Damping stands for air drag.
 ball:
   radius: 0.042
   mass: 0.026
   lateral_friction: 0.6
-  rolling_friction: 0.0007
-  spinning_friction: 0.0003
+  # Bullet's ground contact kept up to four points in its manifold and dropped one only when it
+  # had drifted 1.45 mm (its contact breaking threshold, 0.02 x 0.0727 m for this ball): a
+  # rolling ball's stale points rode up its surface and braked it, so the roll depended on the
+  # manifold's history. With it a ball started 0.5 % faster went up to 2.7 % shorter or
+  # farther, and the distance grew as v^2.3 below 0.5 m/s and as v^0.6 above (/tmp probe, 26th
+  # session: docs/measurements.md); two forward kicks that left the foot at 0.449 and 0.452
+  # m/s went 1.090 and 1.156 m. PyBullet's global contactBreakingThreshold (0.2: one point, a
+  # smooth roll) was tried in the 20th session and not kept: the robots share it.
+  ground_contact: own
+  rolling_friction: 0.0        # Bullet's (a lever arm, m): unused by the own contact
+  # The own contact's torque c N r against the rolling: a rolling ball slows at 0.6 c g =
+  # 0.077 m/s^2. Set so that the default forward kick rolls about as far as it did with
+  # Bullet's contact (1.14 against 1.19 m, `kick --ball 0.15,-0.05 --direction 0 --no-walk
+  # --seed 0`), which kept the kick's Table 1 and bench kick's positions as they were.
+  rolling_resistance: 0.013
+  spinning_friction: 0.0003    # a lever arm (m), about the vertical
   restitution: 0.5
+  # Bullet's damping of a multibody: a force m v (k + k |v|) and a torque I w (k + k |w|). The
+  # linear one, about a ball's air drag (rho Cd A / 2m = 0.06 per metre); the angular one,
+  # quadratic in a small ball's fast spin (24 rad/s at 1 m/s), braked a roll as much as the
+  # ground and has no physical reason: 0.
   linear_damping: 0.05
-  angular_damping: 0.05
+  angular_damping: 0.0
   # A soft contact (spring and damper) instead of the rigid one. With the rigid contact the
   # solver pushes the ball out of the foot by contact_erp of its penetration per step, and a
   # foot at 1 m/s penetrates up to 5 mm per step: the ball left at 1.0 to 1.55 times the foot's
   # speed, at random (std 0.16; 0.03 with this contact). The damping ratio 0.2 gives a bounce
-  # like restitution 0.5 (which only a rigid contact uses); rolling friction is set so that a
-  # ball rolls as far as the rigid one did (0.0003): 1.28/2.28/2.94 m from 0.5/1.0/1.5 m/s.
+  # like restitution 0.5 (which only a rigid contact uses). The own ground contact uses the
+  # same spring and damper.
   contact_stiffness_npm: 300.0
   contact_damping_ratio: 0.2
-  # A known flaw, not fixed: above about 0.29 m/s the ball moves more than Bullet's contact
-  # breaking threshold per 5 ms step (for this ball 0.0727 m x 0.02 = 1.45 mm), so each step's
-  # ground contact is added to the manifold instead of replacing the last one. Three or four
-  # points then carry the ball 0.3 mm higher, it slows about half as fast, and where that ends
-  # depends on the manifold's history: two forward kicks that left the foot at 0.449 and 0.452
-  # m/s went 1.090 and 1.156 m. PyBullet's global contactBreakingThreshold 0.2 (one point, a
-  # smooth roll; rolling_friction 0.00022 and linear_damping 0.08 roll as far as these) was
-  # not kept: noise-free kicks from starts 2.5 mm apart then spread more (std 39 / 36 against
-  # 29 / 27 mm, starts along x / y), and the robots' contacts share the threshold
-  # (docs/measurements.md, 20th session). In bench kick, kicks that left the foot within 0.5 %
-  # of the same speed rolled 2.6 % apart (std of 33 such pairs between two trees, 25th
-  # session): an estimate of about 22 mm of a kick's spread at 1.15 m.
 
 sensors:
   enabled: true              # false switches every noise source off, for debugging

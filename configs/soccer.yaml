@@ -72,17 +72,20 @@ ball_play:
   # of the passer (the pass goes 0.2 m back); with 0.2 here the carry won by 3e-4 (bench pass,
   # 3 m at +-90 deg). Passes are preferred.
   dribble_utility: 0.18
-  # A carry rolls about as far as the flat-sole kick goes (1.45 m, configs/kick.yaml power;
-  # 1.53 m with the 5 cm follow-through;
+  # A carry rolls about as far as the flat-sole kick goes (1.57 m, configs/kick.yaml power, on
+  # the own ball-ground contact; 1.45 m on Bullet's; 1.53 m with the 5 cm follow-through;
   # 1.49 m with the smoothstep time law, 1.65 m until the motors' targets were interpolated
   # over the cycle): the keyframe kick has
   # one power and its carries roll 2.6 m toward the goal; with 0.8 m the omni team lost 0-4
   # over `bench match --half-duration 120` (10 matches), with 1.6 m (and far kicks walked to
   # their own spot, reposition.long_kick.ball_spot) it drew 1-1. Asked farther than the flat
   # kick, a carry would walk to the far kick's spot first.
-  dribble_distance_m: 1.45
+  dribble_distance_m: 1.57
   kick_power_margin: 1.1
-  max_kick_distance_m: 2.9        # the power table's farthest (configs/kick.yaml)
+  # Passes and shots are asked at most this far. It was the power table's farthest on
+  # Bullet's ball-ground contact; on the own one the far kick goes 7.5 m (configs/kick.yaml),
+  # but the shot range and the pass utilities were tuned for kicks up to 2.9 m: kept.
+  max_kick_distance_m: 2.9
 
 approach:
   stop_distance_m: 0.17

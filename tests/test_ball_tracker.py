@@ -53,7 +53,7 @@ def observe(rng, ball_robot, noise=True):
 
 def test_rolling_model_matches_integration(rolling):
     for v0 in (0.05, 0.3, 1.0, 2.5, 5.0):
-        p, v = euler_roll(rolling, (0, 0), (v0, 0), 12.0)
+        p, v = euler_roll(rolling, (0, 0), (v0, 0), 60.0)
         assert v[0] == 0.0
         assert rolling.stop_distance(v0) == pytest.approx(p[0], rel=2e-3, abs=1e-4)
         for t in (0.1, 0.7, 2.0):
@@ -73,8 +73,8 @@ def test_rolling_model_matches_integration(rolling):
 
 def test_rolling_model_matches_the_simulated_ball_measurements(rolling):
     # Stopping distances measured in the simulator (bench world-model --measure-ball) for balls
-    # started rolling at these speeds.
-    for v0, measured in ((0.3, 0.627), (0.8, 1.829), (1.5, 2.876), (4.0, 4.651)):
+    # started rolling at these speeds (the own ball-ground contact, configs/sim.yaml).
+    for v0, measured in ((0.3, 0.528), (0.8, 3.131), (1.5, 8.373), (4.0, 26.167)):
         assert rolling.stop_distance(v0) == pytest.approx(measured, rel=0.03)
 
 

@@ -174,7 +174,9 @@ def test_a_power_entry_changes_the_forward_table1_and_the_change_fades_toward_45
         assert kick.hP1 == pytest.approx(table1_for(spec, inward).hP1)
         assert kick.duration_s == pytest.approx(table1_for(spec, inward, across_top).duration_s)
     # requests at or below the flat-sole entries do not swing
-    assert table1_for(spec, 0.0, spec.power[-2].distance_m).sole_swing_deg == 0.0
+    flat_top = max(p.distance_m for p in spec.power if p.flat)
+    assert table1_for(spec, 0.0, flat_top).sole_swing_deg == 0.0
+    assert table1_for(spec, 0.0, flat_top + 0.1).sole_swing_deg > 0.0
 
 
 def test_the_forward_kick_takes_its_own_power_and_kicks_across_the_body_power_across(spec):

@@ -88,16 +88,21 @@ def test_targets_are_clipped_to_joint_limits(world, stand_angles):
 
 
 def test_rolling_ball_slows_down_and_stops(world):
-    world.place_ball((-3.0, 0.0), (2.0, 0.0))
+    """The shipped ball: a rolling start of 0.5 m/s stops short of where rolling resistance
+    alone would stop it (air drag brakes too), never speeding up (tests/test_ball_ground.py
+    checks the contact model itself)."""
+    world.place_ball((-3.0, 0.0), (0.5, 0.0))
     speeds = []
-    for _ in range(600):
+    for _ in range(1000):
         world.step_cycle()
         speeds.append(np.linalg.norm(world.ball_velocity()[:2]))
     travelled = world.ball_position()[0] + 3.0
-    assert speeds[0] > 1.5 and speeds[-1] < 0.01
+    ball = world.sim.ball
+    without_drag = 0.5 ** 2 / (1.2 * ball.rolling_resistance * -world.sim.physics.gravity)
+    assert speeds[0] > 0.45 and speeds[-1] < 0.01
     assert np.all(np.diff(speeds) <= 1e-3)  # never speeds up on flat ground
-    assert 1.0 < travelled < 6.0
-    assert world.ball_position()[2] == pytest.approx(0.042, abs=1e-3)
+    assert 0.7 * without_drag < travelled < without_drag
+    assert world.ball_position()[2] == pytest.approx(ball.radius, abs=1e-3)
 
 
 def test_a_contact_watch_records_the_first_and_the_last_touch(world):
@@ -105,16 +110,19 @@ def test_a_contact_watch_records_the_first_and_the_last_touch(world):
     first stays, the last follows the touching until they part."""
     import pybullet as pb
 
-    watch = world.watch_contact(world.ball_id, world.ground_id)
+    half = 0.05
+    box = pb.createMultiBody(0.3, pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[half] * 3,
+                                                          physicsClientId=world.client),
+                             basePosition=[0, 0, half - 1e-4], physicsClientId=world.client)
+    watch = world.watch_contact(box, world.ground_id)  # (the ball's ground contact is not Bullet's)
     assert watch.first_time_s is None and watch.last_time_s is None
-    world.place_ball((0.0, 0.0))  # resting on the ground
     for _ in range(3):
         world.step_cycle()
     dt = world.sim.physics.time_step_s
     assert watch.first_time_s == pytest.approx(dt)
     assert watch.last_time_s == pytest.approx(world.time_s)
     touching_until = world.time_s
-    pb.resetBasePositionAndOrientation(world.ball_id, [0.0, 0.0, 1.0], [0, 0, 0, 1],
+    pb.resetBasePositionAndOrientation(box, [0.0, 0.0, 1.0], [0, 0, 0, 1],
                                        physicsClientId=world.client)  # lifted off the ground
     world.step_cycle()
     assert watch.first_time_s == pytest.approx(dt)
