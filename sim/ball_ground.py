@@ -11,7 +11,8 @@ height 0 and lever arm z from the centre, evaluated each physics step before Bul
 
 - normal force: a spring and damper on the penetration r - z, never pulling;
 - friction: the force that cancels the contact point's slip within the step (the point's
-  effective mass times the slip speed over the step), capped by Coulomb's mu N;
+  effective mass times the slip speed over the step), capped by Coulomb's mu N, mu the
+  product of the ball's and the ground's lateral friction (as Bullet combines them);
 - rolling resistance: a torque of c_rr N r against the rolling (an off-centre normal
   force), so a rolling hollow ball slows at 0.6 c_rr g;
 - spinning friction: a torque of spinning_friction N about the vertical.
@@ -29,17 +30,19 @@ UP = np.array([0.0, 0.0, 1.0])
 
 
 class BallGroundContact:
-    """Applies the ground's forces on the ball (PyBullet body `ball_id`, hollow sphere)
-    every physics step of `dt_s` seconds; Bullet's own ball-ground collision is switched off."""
+    """Applies the ground's forces on the ball (PyBullet body `ball_id`, a sphere of equal
+    principal inertia) every physics step of `dt_s` seconds; Bullet's own ball-ground
+    collision is switched off."""
 
     def __init__(self, client: int, ball_id: int, ground_id: int, spec: BallSpec,
-                 gravity_mps2: float, dt_s: float) -> None:
+                 ground_friction: float, dt_s: float) -> None:
         self.client, self.ball_id, self.spec, self.dt_s = client, ball_id, spec, dt_s
+        self.friction = spec.lateral_friction * ground_friction
         self.mass, self.radius = spec.mass, spec.radius
-        self.inertia = 2.0 / 3.0 * spec.mass * spec.radius ** 2  # a hollow sphere (kg m^2)
+        # (kg m^2) as the world built the ball: a hollow sphere
+        self.inertia = float(pb.getDynamicsInfo(ball_id, -1, physicsClientId=client)[2][0])
         self.stiffness = spec.contact_stiffness_npm
         self.damping = spec.contact_damping_nspm
-        self.weight_n = spec.mass * abs(gravity_mps2)
         pb.setCollisionFilterPair(ground_id, ball_id, -1, -1, 0, physicsClientId=client)
 
     def apply(self) -> None:
@@ -71,7 +74,7 @@ class BallGroundContact:
     def friction_force(self, linear: np.ndarray, angular: np.ndarray, lever: np.ndarray,
                        normal_n: float) -> np.ndarray:
         """Horizontal force (N) at the contact point that stops its slip within the step,
-        at most lateral_friction * N."""
+        at most mu N."""
         slip = linear + np.cross(angular, lever)
         slip[2] = 0.0
         speed = float(np.linalg.norm(slip))
@@ -79,7 +82,7 @@ class BallGroundContact:
             return np.zeros(3)
         # a horizontal force at the contact point: 1/m of the centre plus the lever's turn
         effective_mass = 1.0 / (1.0 / self.mass + float(lever @ lever) / self.inertia)
-        magnitude = min(self.spec.lateral_friction * normal_n,
+        magnitude = min(self.friction * normal_n,
                         effective_mass * speed / self.dt_s)
         return -magnitude * slip / speed
 

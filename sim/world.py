@@ -2,7 +2,9 @@
 
 PyBullet runs in DIRECT mode (headless) unless `gui=True`. The world advances one agent cycle
 (20 ms) at a time in `steps_per_cycle` fixed physics steps. Field frame as in
-`world_model.field`: origin at the centre spot, x toward the right-hand goal, z up.
+`world_model.field`: origin at the centre spot, x toward the right-hand goal, z up. The
+ball's contact with the ground is computed by `sim.ball_ground` (configs/sim.yaml
+`ball.ground_contact: own`) or by Bullet (`bullet`); its other contacts are Bullet's.
 """
 from __future__ import annotations
 
@@ -88,7 +90,8 @@ class SimWorld:
         self.ball_ground: BallGroundContact | None = None
         if sim.ball.ground_contact == "own":
             self.ball_ground = BallGroundContact(c, self.ball_id, self.ground_id, sim.ball,
-                                                 sim.physics.gravity, sim.physics.time_step_s)
+                                                 sim.ground.lateral_friction,
+                                                 sim.physics.time_step_s)
 
     # --- building the pitch ---------------------------------------------------------------
 
