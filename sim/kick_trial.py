@@ -138,7 +138,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     contact = world.watch_contact(world.ball_id, robot.id)
     touches = []  # (cycle, world time s of its first touch, links that touched) for each
                   # cycle in which the robot touched the ball
-    rest_since, kicked_at, estimate_error = None, None, None
+    rest_since, kicked_at, estimate_error, timed_out = None, None, None, False
     exit_speed = ExitSpeed(t.exit_speed_after_s)
     trace_rows, soles = [], []
     rolling_started = not any(trial.ball_velocity_xy)
@@ -168,6 +168,8 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
                 break
         else:
             rest_since = None
+    else:  # the timeout: the ball may still be rolling, and its distance is short
+        timed_out = True
     if recorder is not None:
         recorder.close()
     kick = agent.behaviors.behaviors["kick"]
@@ -180,6 +182,7 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
                      kicked_at, t.min_direction_distance_m)
     result["rest_time_s"] = (None if rest_since is None or kicked_at is None
                              else round(rest_since - kicked_at, 3))
+    result["timed_out"] = timed_out
     result["touches_before_kick"] = touched_before
     result["ball_estimate_error_m"] = estimate_error
     result["ball_exit_speed_mps"] = None if exit_speed.mps is None else round(exit_speed.mps, 4)

@@ -387,6 +387,7 @@ def test_a_forward_kick_in_the_simulator_from_noisy_perception():
 
     result = run_kick_trial(KickTrial(ball_xy=(0.16, -0.05), direction_deg=0.0, seed=1))
     assert result["kicked"] and not result["fell"]
+    assert not result["timed_out"] and result["rest_time_s"] is not None  # the ball rested
     assert abs(result["error_deg"]) < 3.0
     assert result["distance_m"] > 0.8
     assert result["contact_time_s"] < 1.5
@@ -551,6 +552,21 @@ def test_bench_kick_trials_use_the_trial_settings_of_the_given_bench_config(tmp_
     assert trial_settings(KickTrial(**jobs[0]["trial"])).timeout_s == 3.0
     assert trial_settings(KickTrial((0.15, -0.05), 0.0)).timeout_s == load(
         KickBenchSpec, BENCH_CONFIG).trial.timeout_s
+
+
+def test_a_trial_that_ends_at_its_timeout_says_so(tmp_path):
+    """A trial stopped by the bench config's timeout_s before its ball rested is flagged: its
+    distance may be short (a ball still rolling)."""
+    import yaml
+
+    from sim.kick_trial import BENCH_CONFIG, KickTrial, run_kick_trial
+
+    data = yaml.safe_load(BENCH_CONFIG.read_text())
+    data["trial"]["timeout_s"] = 1.0  # before the kick's contact (about 1.2 s)
+    path = tmp_path / "bench.yaml"
+    path.write_text(yaml.safe_dump(data))
+    result = run_kick_trial(KickTrial((0.15, -0.05), 0.0, bench_config=str(path)))
+    assert result["timed_out"] and result["rest_time_s"] is None
 
 
 def test_changed_kick_parameter_files_load_as_written_and_are_removed_after_use(spec):

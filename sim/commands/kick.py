@@ -94,7 +94,8 @@ def run(args: argparse.Namespace) -> int:
                   f"({walk['walks']} walk(s)) first")
         print(f"  foot {result['foot']} (footOrientation {result['foot_orientation_deg']} deg), "
               f"contact {result['contact_time_s']:.2f} s after the command")
-    print(f"  ball rests at ({result['ball_rest_m'][0]:.3f}, {result['ball_rest_m'][1]:.3f}) m: "
+    where = "is still rolling at the timeout, at" if result["timed_out"] else "rests at"
+    print(f"  ball {where} ({result['ball_rest_m'][0]:.3f}, {result['ball_rest_m'][1]:.3f}) m: "
           f"{result['distance_m']:.2f} m toward {result['resulting_direction_deg']} deg "
           f"(error {result['error_deg']} deg); fell: {'yes' if result['fell'] else 'no'}")
     write_json(args.json, result)
