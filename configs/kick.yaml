@@ -17,8 +17,9 @@ table1:
   # contact with 5 cm). bench kick's forward cells from #1 / #2 / #3 per axis, seeds 0, 1, 2:
   # 39 / 28 / 28, 46 / 35 / 28, 36 / 23 / 19 mm against 50 / 34 / 34, 41 / 40 / 35, 58 / 43 /
   # 47 with 5 cm (trees 01d8620, 6dab470); b79ade3, whose plans differed from these by up to
-  # 1.2 ms, gave 20 / 32 / 28 on seed 0: the ball's roll spreads a kick too (configs/sim.yaml,
-  # ball).
+  # 1.2 ms, gave 20 / 32 / 28 on seed 0: the ball's roll on Bullet's ground contact spread a
+  # kick too (these figures are all on it; on the own contact of the 26th session the roll
+  # follows the exit speed: docs/measurements.md).
   b: 0.07
   hP0: 0.06
   hP1: 0.04
@@ -75,8 +76,9 @@ table1_by_direction:
   # cruise time law, seed 0, #1 toward +90 and -90 and #2 toward -90: 0.22 s spread 189 / 99
   # / 46 mm against 275 / 158 / 58 at 0.18 s, but went 0.78 / 0.86 / 0.87 m against 1.00 /
   # 1.06 / 1.02, which would take the mean distance of bench kick below 1.0 m). Asked a
-  # distance, it is scaled by power_across's duration over the 0.34 s it was measured with:
-  # 0.24 s for 1.2 m, 0.14 s beyond 1.53 m.
+  # distance, it is scaled by power_across's duration over the 0.34 s it was measured with
+  # (at 90 deg: 0.24 s for 1.2 m, 0.14 s beyond 1.73 m; beyond 1.53 m on Bullet's
+  # ball-ground contact).
   # The follow-through b: 7 cm (4 cm until the 20th session, then 5; the phase lengthened
   # with it at the same speed, 0.457 m/s in the cruise). The foot pushes the ball for about
   # 0.1 s after the first touch (4.6 cm at that speed), the ball rolling at the foot's speed
@@ -396,6 +398,11 @@ reposition:
   # no more: the feasible area of some spots is narrower (#3 toward -45 refused so after one
   # walk, bench kick seeds 1 and 3). It walks again, to within this.
   retry_tolerance_m: 0.01
+  # (The distances below, 2.8 and 2.9 m asked, were measured on Bullet's ball-ground contact,
+  # where power's last entry, the optimised far kick, went 2.9 to 3.0 m. On the own contact
+  # (configs/sim.yaml) that kick goes 7.5 m, and a kick asked 2.9 m, configs/soccer.yaml's
+  # farthest, takes values between the 2.78 and 4.7 m entries (a sole swing of about 18 deg).
+  # The walks, the spot and the lean were not tuned again for it.)
   # A kick asked farther than the flat-sole kick goes (the power table) swings the sole; that
   # kick was optimised with the ball at #2 (ahead of the kicking foot), and from a ball 0.2 m
   # ahead between the feet it rolled 1.5 m, not 2.9 m (bench pass, 3 m straight ahead): such

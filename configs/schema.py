@@ -171,11 +171,16 @@ class BallSpec(Strict):
     lateral_friction: float = Field(ge=0)
     ground_contact: Literal["bullet", "own"] = Field(
         default="bullet", description="who computes the ball-ground contact: Bullet's collision "
-        "(with rolling_friction) or sim/ball_ground.py (with rolling_resistance)")
-    rolling_friction: float = Field(ge=0, description="Bullet's, a lever arm (m)")
+        "(with rolling_friction) or sim/ball_ground.py (with rolling_resistance); the default "
+        "is Bullet's, configs/sim.yaml ships own")
+    rolling_friction: float = Field(default=0.0, ge=0,
+                                    description="Bullet's contact's, a lever arm (m)")
     rolling_resistance: float = Field(
         default=0.0, ge=0, description="the own contact's coefficient: a torque of c N r "
         "against the rolling")
+    max_spin_radps: float = Field(
+        default=100.0, gt=0, description="Bullet's cap on the ball's angular speed (its "
+        "default 100 rad/s keeps a ball of 4.2 cm from rolling faster than 4.2 m/s)")
     spinning_friction: float = Field(ge=0)
     restitution: float = Field(ge=0, le=1)
     linear_damping: float = Field(ge=0)
@@ -195,6 +200,9 @@ class BallSpec(Strict):
         if self.ground_contact == "own" and self.rolling_friction != 0.0:
             raise ValueError("ground_contact own: rolling_friction is Bullet's and unused; "
                              "expected 0 (the own contact's is rolling_resistance)")
+        if self.ground_contact == "bullet" and self.rolling_resistance != 0.0:
+            raise ValueError("ground_contact bullet: rolling_resistance is the own contact's "
+                             "and unused; expected 0 (Bullet's is rolling_friction)")
         return self
 
     @property
@@ -244,6 +252,21 @@ class SimSpec(Strict):
     def _upright_below_fallen(self) -> "SimSpec":
         if self.upright_tilt_deg >= self.fallen_tilt_deg:
             raise ValueError("upright_tilt_deg must be below fallen_tilt_deg")
+        return self
+
+    @model_validator(mode="after")
+    def _own_ball_contact_is_stable(self) -> "SimSpec":
+        """The own ball-ground spring is integrated explicitly, once per physics step: its
+        natural frequency times the step must stay well below 2 (kept below 1)."""
+        ball = self.ball
+        if ball.ground_contact == "own":
+            omega_dt = self.physics.time_step_s * (ball.contact_stiffness_npm / ball.mass) ** 0.5
+            if omega_dt >= 1.0:
+                raise ValueError(
+                    f"ball.contact_stiffness_npm {ball.contact_stiffness_npm:g} with "
+                    f"physics.time_step_s {self.physics.time_step_s:g}: the own ground contact's "
+                    f"spring would be unstable (step x sqrt(k / m) = {omega_dt:.2f}); expected "
+                    f"below 1")
         return self
 
 

@@ -60,6 +60,10 @@ ball:
   # ground and has no physical reason: 0.
   linear_damping: 0.05
   angular_damping: 0.0
+  # Bullet caps a body's speeds (its default 100 rad/s: this ball could not roll faster than
+  # 4.2 m/s, and the own contact's friction then fought a lasting slip). Kicks leave the foot
+  # at 1.4 m/s at most (33 rad/s rolling), so only bench world-model --measure-ball saw it.
+  max_spin_radps: 1000.0
   # A soft contact (spring and damper) instead of the rigid one. With the rigid contact the
   # solver pushes the ball out of the foot by contact_erp of its penetration per step, and a
   # foot at 1 m/s penetrates up to 5 mm per step: the ball left at 1.0 to 1.55 times the foot's

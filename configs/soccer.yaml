@@ -31,7 +31,8 @@ ball_play:
   # forward (0.58). With the weights below those shots are worth 0.60 and 0.61 (the second
   # beats that pass by 0.03); a goal 1 of 7 open 2.6 m away 0.35, above the carry. Beyond
   # the range no shot is considered: 2.7 m, below the farthest kick (max_kick_distance_m,
-  # 2.87 to 2.97 m measured with the smoothstep time law, 3.01 and 3.04 with cruise) by the goal's off-centre points in front of the goal (2.77 m to
+  # 2.87 to 2.97 m measured with the smoothstep time law, 3.01 and 3.04 with cruise, on
+  # Bullet's ball-ground contact; on the own one a kick asked 2.9 m is not measured yet) by the goal's off-centre points in front of the goal (2.77 m to
   # the farthest one sampled); from the side they lie farther (up to 3.3 m near the goal
   # line), and a shot there at the nearest open point may stop short. Checked on loading: at
   # most max_kick_distance_m.
@@ -42,8 +43,9 @@ ball_play:
   # Shots were all kicked at max_kick_distance_m: the far kick, which first walks to its own
   # spot and turns round the ball; in the default match (seed 0, tree 3c13fc8) its shots from
   # 1.2 to 2.6 m took 15 to 22 s from the decision to the kick. Kicked 1.2 times the distance
-  # to the target point, a shot from up to 1.21 m is the flat kick (configs/kick.yaml power:
-  # up to 1.45 m forward since the 7 cm follow-through; 1.27 and 1.53 m before), from where
+  # to the target point, a shot from up to 1.31 m is the flat kick (configs/kick.yaml power:
+  # up to 1.57 m forward on the own ball-ground contact, 1.45 m on Bullet's since the 7 cm
+  # follow-through; 1.27 and 1.53 m before), from where
   # the player stands (its distance's spread: up to 8% of it
   # forward and at +-45 deg in bench kick, more to the sides).
   shot_power_margin: 1.2
@@ -76,7 +78,7 @@ ball_play:
   # the own ball-ground contact; 1.45 m on Bullet's; 1.53 m with the 5 cm follow-through;
   # 1.49 m with the smoothstep time law, 1.65 m until the motors' targets were interpolated
   # over the cycle): the keyframe kick has
-  # one power and its carries roll 2.6 m toward the goal; with 0.8 m the omni team lost 0-4
+  # one power and its carries rolled 2.6 m toward the goal on Bullet's contact; with 0.8 m the omni team lost 0-4
   # over `bench match --half-duration 120` (10 matches), with 1.6 m (and far kicks walked to
   # their own spot, reposition.long_kick.ball_spot) it drew 1-1. Asked farther than the flat
   # kick, a carry would walk to the far kick's spot first.

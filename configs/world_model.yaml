@@ -28,11 +28,11 @@ ball:
   on_ground_method: distance
   # Deceleration of the simulator's rolling ball vs its speed, fitted piecewise linear to rolls at
   # 0.3-6 m/s (`python run_agent.py bench world-model --measure-ball`, the own ground contact of
-  # configs/sim.yaml): stopping distances predicted within 2.3 % (0.54 m from 0.3 m/s, 8.5 m
-  # from 1.5 m/s, 35 m from 6 m/s).
+  # configs/sim.yaml, its spin no longer capped at 100 rad/s): stopping distances predicted
+  # within 1.6 % (0.54 m from 0.3 m/s, 8.5 m from 1.5 m/s, 37 m from 6 m/s).
   rolling:
     speeds_mps:        [0.0, 0.05, 0.1, 0.2, 0.3, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0]
-    deceleration_mps2: [0.0768, 0.0784, 0.08, 0.0839, 0.0882, 0.0986, 0.1154, 0.1346, 0.1873, 0.2462, 0.444, 0.5708, 1.9376]
+    deceleration_mps2: [0.0768, 0.0784, 0.08, 0.0839, 0.0882, 0.0986, 0.1153, 0.1349, 0.1864, 0.2505, 0.4258, 0.6577, 1.2824]
   acceleration_sigma_mps2: 0.05
   acceleration_sigma_per_speed: 0.15
   distance_sigma_percent: 0.15

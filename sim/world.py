@@ -169,7 +169,8 @@ class SimWorld:
                           rollingFriction=spec.rolling_friction,
                           spinningFriction=spec.spinning_friction, restitution=spec.restitution,
                           linearDamping=spec.linear_damping, angularDamping=spec.angular_damping,
-                          localInertiaDiagonal=[inertia] * 3, physicsClientId=c)
+                          localInertiaDiagonal=[inertia] * 3, maxJointVelocity=spec.max_spin_radps,
+                          physicsClientId=c)
         if spec.contact_stiffness_npm is not None:
             pb.changeDynamics(ball, -1, contactStiffness=spec.contact_stiffness_npm,
                               contactDamping=spec.contact_damping_nspm, physicsClientId=c)

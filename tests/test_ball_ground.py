@@ -63,16 +63,27 @@ def test_a_rolling_ball_stops_where_its_rolling_resistance_says(make_world):
     assert roll(world, 0.4) == pytest.approx(expected, rel=0.02)
 
 
+def settled(world, xy=(-3.0, 0.0)):
+    """The ball put at `xy` and left to settle on its spring (the normal force then the
+    ball's weight)."""
+    world.place_ball(xy)
+    for _ in range(25):
+        world.step_cycle()
+    return world
+
+
 def test_a_ball_started_sliding_ends_rolling_at_three_fifths_of_its_speed(make_world):
-    """A hollow sphere (I = 2/3 m r^2) that slides without spin rolls at 3/5 of its speed
-    once friction has matched its spin to its speed (the angular momentum about the contact
-    point is kept; the lever is the centre's height h, a little under r on the spring:
-    v = v0 / (1 + I / (m h^2)))."""
-    world = make_world(rolling_resistance=0.0, linear_damping=0.0, angular_damping=0.0)
-    r = world.sim.ball.radius
-    world.place_ball((-3.0, 0.0))
+    """A hollow sphere (I = 2/3 m r^2) that slides without spin slows at mu g until its spin
+    matches its speed, then rolls at 3/5 of its start speed (the angular momentum about the
+    contact point is kept; the lever is the centre's height h, a little under r on the
+    spring: v = v0 / (1 + I / (m h^2)))."""
+    world = settled(make_world(rolling_resistance=0.0, linear_damping=0.0, angular_damping=0.0))
+    r, mu, g = world.sim.ball.radius, world.sim.ball.lateral_friction, -world.sim.physics.gravity
     pb.resetBaseVelocity(world.ball_id, [1.0, 0, 0], [0, 0, 0], physicsClientId=world.client)
-    for _ in range(15):  # 0.3 s; the slip ends after v / (mu g) * 2/5 = 0.07 s
+    world.step_cycle()
+    world.step_cycle()  # 0.04 s: still sliding (until about 2/5 v0 / (mu g) = 0.068 s)
+    assert world.ball_velocity()[0] == pytest.approx(1.0 - mu * g * 0.04, rel=0.01)
+    for _ in range(13):  # 0.3 s in all
         world.step_cycle()
     linear, angular = pb.getBaseVelocity(world.ball_id, physicsClientId=world.client)
     h = world.ball_position()[2]
@@ -80,6 +91,53 @@ def test_a_ball_started_sliding_ends_rolling_at_three_fifths_of_its_speed(make_w
     assert linear[0] == pytest.approx(0.6, abs=0.015)
     assert angular[1] * h == pytest.approx(linear[0], rel=1e-3)  # rolling, not slipping
     assert abs(linear[1]) < 1e-6
+
+
+def test_a_spinning_ball_slows_by_its_spinning_friction(make_world):
+    """About the vertical the torque is spinning_friction N: the spin falls at
+    spinning_friction m g / I."""
+    world = settled(make_world())
+    ball, g = world.sim.ball, -world.sim.physics.gravity
+    inertia = 2.0 / 3.0 * ball.mass * ball.radius ** 2
+    pb.resetBaseVelocity(world.ball_id, [0, 0, 0], [0, 0, 10.0], physicsClientId=world.client)
+    for _ in range(10):  # 0.2 s
+        world.step_cycle()
+    spin = pb.getBaseVelocity(world.ball_id, physicsClientId=world.client)[1][2]
+    assert spin == pytest.approx(10.0 - ball.spinning_friction * ball.mass * g / inertia * 0.2,
+                                 rel=0.01)
+
+
+def test_a_fast_ball_rolls_without_slipping(make_world):
+    """Bullet caps a body's angular speed (100 rad/s unless max_spin_radps says otherwise):
+    a ball at 5 m/s spins at 120 rad/s."""
+    world = settled(make_world())
+    h = world.ball_position()[2]
+    pb.resetBaseVelocity(world.ball_id, [5.0, 0, 0], [0, 5.0 / h, 0], physicsClientId=world.client)
+    for _ in range(10):
+        world.step_cycle()
+    linear, angular = pb.getBaseVelocity(world.ball_id, physicsClientId=world.client)
+    assert linear[0] > 4.5
+    assert angular[1] * h == pytest.approx(linear[0], rel=0.005)
+
+
+def test_the_ground_pushes_and_never_pulls(make_world):
+    contact = make_world().ball_ground
+    r = contact.radius
+    assert contact.normal_force(r + 0.001, -1.0) == 0.0  # above the ground
+    assert contact.normal_force(r - 0.001, 0.0) == pytest.approx(contact.stiffness * 0.001)
+    assert contact.normal_force(r - 0.001, 5.0) == 0.0  # leaving fast: the damper would pull
+
+
+def test_the_world_models_rolling_table_matches_the_shipped_ball(world):
+    """configs/world_model.yaml's deceleration table is fitted to this ball (bench
+    world-model --measure-ball): a ball rolled on the shipped pitch stops where it says."""
+    from configs import CONFIG_DIR, load
+    from configs.world_model_schema import WorldModelSpec
+    from world_model.ball_tracker import RollingModel
+
+    model = RollingModel(load(WorldModelSpec, CONFIG_DIR / "world_model.yaml").ball.rolling)
+    for speed in (0.3, 0.8):
+        assert roll(world, speed) == pytest.approx(model.stop_distance(speed), rel=0.03)
 
 
 def test_the_roll_grows_smoothly_with_the_start_speed(make_world):
@@ -106,10 +164,20 @@ def test_a_dropped_ball_bounces_and_settles_on_the_ground(make_world):
     assert heights[-1] == pytest.approx(r, abs=2e-3)
 
 
-def test_own_contact_needs_its_spring_and_not_bullets_rolling_friction(sim_spec):
+def test_each_contact_refuses_the_others_rolling_parameter(sim_spec):
     ball = sim_spec.ball.model_dump()
+    with pytest.raises(ValidationError, match="rolling_resistance is the own contact's"):
+        BallSpec(**{**ball, "ground_contact": "bullet", "rolling_resistance": 0.01})
     with pytest.raises(ValidationError, match="rolling_friction is Bullet's"):
         BallSpec(**{**ball, "ground_contact": "own", "rolling_friction": 0.001})
     with pytest.raises(ValidationError, match="expected contact_stiffness_npm"):
         BallSpec(**{**ball, "ground_contact": "own", "rolling_friction": 0.0,
                     "contact_stiffness_npm": None, "contact_damping_ratio": None})
+
+
+def test_an_unstable_own_spring_is_refused(sim_spec):
+    from configs.schema import SimSpec
+
+    stiff = sim_spec.ball.model_copy(update={"contact_stiffness_npm": 3000.0})
+    with pytest.raises(ValidationError, match="spring would be unstable"):
+        SimSpec(**{**sim_spec.model_dump(), "ball": stiff.model_dump()})
