@@ -584,6 +584,18 @@ def test_changed_kick_parameter_files_load_as_written_and_are_removed_after_use(
     assert not any(path.exists() for path in paths) and not paths[0].parent.exists()
 
 
+def test_the_sensitivity_benchmarks_fixed_kick_loads_as_written():
+    """bench sensitivity hands its trials a changed kick file; it must pass the checks on
+    loading (the 25th session's min_run_scale check refused it, and no test saw it)."""
+    from sim.benchmarks.sensitivity import fixed_kick_spec
+    from sim.kick_trial import kick_params_files
+
+    fixed = fixed_kick_spec()
+    with kick_params_files() as write:
+        assert load(KickSpec, write(fixed)) == fixed
+    assert fixed.planning.run_scales == [1.0] and not fixed.reposition.enabled
+
+
 def _plan_at(lean, spec, ball_s, direction_deg, distance_m=None, table1=None):
     """A plan (which must not be refused) for the ball at `ball_s` (S, m) toward
     `direction_deg`, with Table 1 as configured for it unless `table1` is given."""

@@ -40,7 +40,9 @@ def fixed_kick_spec() -> KickSpec:
     return spec.model_copy(update={
         "table1": spec.table1.model_copy(update={"foot_orientation_deg": 0.0}),
         "planning": spec.planning.model_copy(update={"run_scales": [1.0]}),
-        "reposition": spec.reposition.model_copy(update={"enabled": False})})
+        # (min_run_scale must be one of the run scales, and there are no walks to hold it)
+        "reposition": spec.reposition.model_copy(update={"enabled": False,
+                                                         "min_run_scale": None})})
 
 
 def run(args: argparse.Namespace) -> int:
