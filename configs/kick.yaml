@@ -289,23 +289,22 @@ power:
   # which the far kick's entries are interpolated.
   - {distance_m: 1.56, duration_s: 0.32, a: 0.08, b: 0.07}
   - {distance_m: 1.57, duration_s: 0.18, a: 0.08, b: 0.07}
-  # Between the plateau and the far kick (last entry) the values are interpolated, and the
-  # distance does not follow linearly: with only those two, 2.0/2.5/3.0/3.5/4.5/6.0 m asked
-  # went 1.87/2.23/2.30/2.37/2.78/4.70 m (`kick --ball 0.15,-0.05 --direction 0 --distance D
-  # --no-walk --seed 0`, one kick each). These entries are the values of four of those
-  # requests, at the distances they went.
-  - {distance_m: 1.87, duration_s: 0.1735, a: 0.0775, b: 0.0698, hP0: 0.0576, hP1: 0.0391, hP2: 0.0402, hP3: 0.0519, strike_shift_m: -0.0013, sole_swing_deg: 2.52, aim_offset_deg: -0.1113}
-  - {distance_m: 2.23, duration_s: 0.1659, a: 0.0747, b: 0.0695, hP0: 0.0548, hP1: 0.038, hP2: 0.0405, hP3: 0.0541, strike_shift_m: -0.0028, sole_swing_deg: 5.45, aim_offset_deg: -0.1011}
-  - {distance_m: 2.78, duration_s: 0.1355, a: 0.0632, b: 0.0685, hP0: 0.0437, hP1: 0.0336, hP2: 0.0415, hP3: 0.0629, strike_shift_m: -0.0089, sole_swing_deg: 17.17, aim_offset_deg: -0.0606}
-  - {distance_m: 4.7, duration_s: 0.1127, a: 0.0546, b: 0.0678, hP0: 0.0353, hP1: 0.0303, hP2: 0.0422, hP3: 0.0695, strike_shift_m: -0.0135, sole_swing_deg: 25.97, aim_offset_deg: -0.0302}
-  # The forward kick optimised for distance (`optimize kick --objective distance --budget 384
-  # --seed 0`, then `--budget 192` from it when the motors' targets came to be interpolated
-  # over the cycle; 0.09 s with the cruise time law). It swings the sole by 35 deg and strikes
-  # lower; that change to Table 1 fades out toward 45 deg. Its aim is not calibrated
-  # (aim_offset_deg 0: the offsets of Table 1 were fitted on the flat-sole kick). On the own
-  # ball-ground contact it went 7.27 / 7.84 / 7.37 m (`kick --ball 0.15,-0.05 --direction 0
-  # --distance 7.49 --no-walk --seed K`, K = 0, 1, 2; errors -0.9 / -0.5 / -0.7 deg); on
-  # Bullet's, 3.01 / 3.04 m (seeds 0, 1).
+  # Farther: the far kick (last entry, below) slowed. Its Kick phase at 0.19 / 0.17 / 0.15 /
+  # 0.13 / 0.11 s went 2.41, 2.38, 2.20 / 2.57, 2.70, 2.49 / 3.76, 3.15, 3.47 / 4.63, 4.61,
+  # 4.22 / 6.26, 5.88, 6.77 m from #2 without a walk (`kick --ball 0.15,-0.05 --direction 0
+  # --distance 7.49 --no-walk --seed K --params P`, K = 0, 1, 2, P this file with that
+  # duration), and 2.32, 2.41, 2.37 / 3.13, 2.83, 2.51 / 3.81, 4.05, 2.78 / 5.29, 5.52, 4.16 /
+  # 5.98, 5.93, 6.52 m after the walk from a ball 0.2 m ahead between the feet (`kick --ball
+  # 0.2,0 ...` without --no-walk); each entry's distance is the mean of its six. (Before,
+  # these entries interpolated the flat kick's values toward the far kick's: 2.9 m asked went
+  # 2.93 / 3.31 / 3.22 m from #2 but 2.72 / 2.81 / 2.79 after the walk, and the 3 m passes of
+  # `bench pass` fell short: 6 of 7 on seed 1.) Between the plateau and 2.35 m the flat kick's
+  # values and the far kick's are interpolated (bench kick-power's 2.0 m).
+  - {distance_m: 2.35, duration_s: 0.19, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
+  - {distance_m: 2.7, duration_s: 0.17, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
+  - {distance_m: 3.5, duration_s: 0.15, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
+  - {distance_m: 4.74, duration_s: 0.13, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
+  - {distance_m: 6.22, duration_s: 0.11, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
   - {distance_m: 7.49, duration_s: 0.09, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
 
 # The power of kicks across the body (taken with a weight rising from 0 at 0 deg to 1 at 45,
@@ -400,9 +399,8 @@ reposition:
   retry_tolerance_m: 0.01
   # (The distances below, 2.8 and 2.9 m asked, were measured on Bullet's ball-ground contact,
   # where power's last entry, the optimised far kick, went 2.9 to 3.0 m. On the own contact
-  # (configs/sim.yaml) that kick goes 7.5 m, and a kick asked 2.9 m, configs/soccer.yaml's
-  # farthest, takes values between the 2.78 and 4.7 m entries (a sole swing of about 18 deg).
-  # The walks, the spot and the lean were not tuned again for it.)
+  # (configs/sim.yaml) that kick goes 7.5 m; asked 2.35 to 7.49 m, it is slowed (0.19 to
+  # 0.09 s: power). The walks, the spot and the lean were not tuned again for it.)
   # A kick asked farther than the flat-sole kick goes (the power table) swings the sole; that
   # kick was optimised with the ball at #2 (ahead of the kicking foot), and from a ball 0.2 m
   # ahead between the feet it rolled 1.5 m, not 2.9 m (bench pass, 3 m straight ahead): such

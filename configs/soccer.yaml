@@ -32,7 +32,7 @@ ball_play:
   # beats that pass by 0.03); a goal 1 of 7 open 2.6 m away 0.35, above the carry. Beyond
   # the range no shot is considered: 2.7 m, below the farthest kick (max_kick_distance_m,
   # 2.87 to 2.97 m measured with the smoothstep time law, 3.01 and 3.04 with cruise, on
-  # Bullet's ball-ground contact; on the own one a kick asked 2.9 m is not measured yet) by the goal's off-centre points in front of the goal (2.77 m to
+  # Bullet's ball-ground contact; 3.5 m on the own one) by the goal's off-centre points in front of the goal (2.77 m to
   # the farthest one sampled); from the side they lie farther (up to 3.3 m near the goal
   # line), and a shot there at the nearest open point may stop short. Checked on loading: at
   # most max_kick_distance_m.
@@ -84,10 +84,13 @@ ball_play:
   # kick, a carry would walk to the far kick's spot first.
   dribble_distance_m: 1.57
   kick_power_margin: 1.1
-  # Passes and shots are asked at most this far. It was the power table's farthest on
-  # Bullet's ball-ground contact; on the own one the far kick goes 7.5 m (configs/kick.yaml),
-  # but the shot range and the pass utilities were tuned for kicks up to 2.9 m: kept.
-  max_kick_distance_m: 2.9
+  # Passes and shots are asked at most this far. It was the power table's farthest (2.9 m)
+  # on Bullet's ball-ground contact; on the own one the far kick goes 7.5 m (configs/
+  # kick.yaml), but the shot range and the pass utilities were tuned for kicks up to 2.9 m.
+  # 3.5 m: a pass to a receiver 3 m away (the ball 2.8 m from it) is asked 1.1 times that,
+  # and capped at 2.9 m the table before fell short of 6 of the 7 such passes of bench pass
+  # seed 1; 3.5 m is the far kick at 0.15 s (configs/kick.yaml power).
+  max_kick_distance_m: 3.5
 
 approach:
   stop_distance_m: 0.17
