@@ -285,21 +285,24 @@ power:
   - {distance_m: 1.0, duration_s: 0.457, a: 0.08, b: 0.07}
   - {distance_m: 1.23, duration_s: 0.40, a: 0.08, b: 0.07}
   # The plateau (1.50 to 1.57 m from 0.18 to 0.32 s): its slow end (1.57 m, entered as 1.56
-  # so that the distances increase) for the requests below it, its fast end as the top, from
-  # which the far kick's entries are interpolated.
+  # so that the distances increase) is the flat kick's top. (Its fast end, 0.18 s, was the
+  # top until the slowed far kick below: the values interpolated between it and the far kick
+  # at 0.19 s, asked 2.0 m, went 2.79 m, farther than either: bench kick-power, 1a64857.)
   - {distance_m: 1.56, duration_s: 0.32, a: 0.08, b: 0.07}
-  - {distance_m: 1.57, duration_s: 0.18, a: 0.08, b: 0.07}
-  # Farther: the far kick (last entry, below) slowed. Its Kick phase at 0.19 / 0.17 / 0.15 /
-  # 0.13 / 0.11 s went 2.41, 2.38, 2.20 / 2.57, 2.70, 2.49 / 3.76, 3.15, 3.47 / 4.63, 4.61,
-  # 4.22 / 6.26, 5.88, 6.77 m from #2 without a walk (`kick --ball 0.15,-0.05 --direction 0
-  # --distance 7.49 --no-walk --seed K --params P`, K = 0, 1, 2, P this file with that
-  # duration), and 2.32, 2.41, 2.37 / 3.13, 2.83, 2.51 / 3.81, 4.05, 2.78 / 5.29, 5.52, 4.16 /
-  # 5.98, 5.93, 6.52 m after the walk from a ball 0.2 m ahead between the feet (`kick --ball
-  # 0.2,0 ...` without --no-walk); each entry's distance is the mean of its six. (Before,
-  # these entries interpolated the flat kick's values toward the far kick's: 2.9 m asked went
-  # 2.93 / 3.31 / 3.22 m from #2 but 2.72 / 2.81 / 2.79 after the walk, and the 3 m passes of
-  # `bench pass` fell short: 6 of 7 on seed 1.) Between the plateau and 2.35 m the flat kick's
-  # values and the far kick's are interpolated (bench kick-power's 2.0 m).
+  # Farther: the far kick (last entry, below) slowed. Its Kick phase at 0.28 / 0.25 / 0.22 /
+  # 0.19 / 0.17 / 0.15 / 0.13 / 0.11 s went 1.44, 1.43, 1.36 / 1.62, 1.74, 1.62 / 1.95, 1.93,
+  # 2.05 / 2.41, 2.38, 2.20 / 2.57, 2.70, 2.49 / 3.76, 3.15, 3.47 / 4.63, 4.61, 4.22 / 6.26,
+  # 5.88, 6.77 m from #2 without a walk (`kick --ball 0.15,-0.05 --direction 0 --distance
+  # 7.49 --no-walk --seed K --params P`, K = 0, 1, 2, P this file with that duration), and
+  # 1.43, 1.56, 1.49 / 1.86, 1.89, 1.62 / 2.19, 2.12, 2.03 / 2.32, 2.41, 2.37 / 3.13, 2.83,
+  # 2.51 / 3.81, 4.05, 2.78 / 5.29, 5.52, 4.16 / 5.98, 5.93, 6.52 m after the walk from a ball
+  # 0.2 m ahead between the feet (`kick --ball 0.2,0 ...` without --no-walk); each entry's
+  # distance is the mean of its six. (Before, these entries interpolated the flat kick's
+  # values toward the far kick's: 2.9 m asked went 2.93 / 3.31 / 3.22 m from #2 but 2.72 /
+  # 2.81 / 2.79 after the walk, and the 3 m passes of `bench pass` fell short: 6 of 7 on seed
+  # 1.) Between 1.56 and 1.73 m the flat kick's values and the far kick's are interpolated.
+  - {distance_m: 1.73, duration_s: 0.25, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
+  - {distance_m: 2.05, duration_s: 0.22, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
   - {distance_m: 2.35, duration_s: 0.19, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
   - {distance_m: 2.7, duration_s: 0.17, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
   - {distance_m: 3.5, duration_s: 0.15, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
@@ -413,7 +416,7 @@ reposition:
   # kick each, from (0.15, -0.05) 2.94 m, (0.145, -0.045) 2.92, (0.15, -0.06) 2.96, (0.14,
   # -0.05) 2.70, but from the flat kick's spot (0.16, -0.06) 2.30 and (0.175, -0.06) 1.90 m.
   long_kick:
-    beyond_m: 1.57              # the flat-sole kick's farthest (power; checked on loading)
+    beyond_m: 1.56              # the flat-sole kick's farthest (power; checked on loading)
     within_deg: 10.0
     turn_to_deg: 0.0
     ball_spot: [0.15, -0.05]

@@ -43,8 +43,8 @@ ball_play:
   # Shots were all kicked at max_kick_distance_m: the far kick, which first walks to its own
   # spot and turns round the ball; in the default match (seed 0, tree 3c13fc8) its shots from
   # 1.2 to 2.6 m took 15 to 22 s from the decision to the kick. Kicked 1.2 times the distance
-  # to the target point, a shot from up to 1.31 m is the flat kick (configs/kick.yaml power:
-  # up to 1.57 m forward on the own ball-ground contact, 1.45 m on Bullet's since the 7 cm
+  # to the target point, a shot from up to 1.3 m is the flat kick (configs/kick.yaml power:
+  # up to 1.56 m forward on the own ball-ground contact, 1.45 m on Bullet's since the 7 cm
   # follow-through; 1.27 and 1.53 m before), from where
   # the player stands (its distance's spread: up to 8% of it
   # forward and at +-45 deg in bench kick, more to the sides).
@@ -74,7 +74,7 @@ ball_play:
   # of the passer (the pass goes 0.2 m back); with 0.2 here the carry won by 3e-4 (bench pass,
   # 3 m at +-90 deg). Passes are preferred.
   dribble_utility: 0.18
-  # A carry rolls about as far as the flat-sole kick goes (1.57 m, configs/kick.yaml power, on
+  # A carry rolls about as far as the flat-sole kick goes (1.56 m, configs/kick.yaml power, on
   # the own ball-ground contact; 1.45 m on Bullet's; 1.53 m with the 5 cm follow-through;
   # 1.49 m with the smoothstep time law, 1.65 m until the motors' targets were interpolated
   # over the cycle): the keyframe kick has
@@ -82,7 +82,7 @@ ball_play:
   # over `bench match --half-duration 120` (10 matches), with 1.6 m (and far kicks walked to
   # their own spot, reposition.long_kick.ball_spot) it drew 1-1. Asked farther than the flat
   # kick, a carry would walk to the far kick's spot first.
-  dribble_distance_m: 1.57
+  dribble_distance_m: 1.56
   kick_power_margin: 1.1
   # Passes and shots are asked at most this far. It was the power table's farthest (2.9 m)
   # on Bullet's ball-ground contact; on the own one the far kick goes 7.5 m (configs/
