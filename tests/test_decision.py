@@ -136,9 +136,11 @@ def test_a_shot_range_beyond_the_kicks_reach_is_refused(tmp_path):
     bad = tmp_path / "soccer.yaml"
     text = (CONFIG_DIR / "soccer.yaml").read_text()
     assert "  shot_range_m: 2.7\n" in text
-    bad.write_text(text.replace("  shot_range_m: 2.7\n", "  shot_range_m: 3.5\n"))
-    with pytest.raises(ConfigError, match=r"soccer.yaml: .*shot_range_m \(3.5 m\) must be at most "
-                                          r"max_kick_distance_m"):
+    reach = load(SoccerSpec, CONFIG_DIR / "soccer.yaml").ball_play.max_kick_distance_m
+    beyond = str(reach + 0.5)
+    bad.write_text(text.replace("  shot_range_m: 2.7\n", f"  shot_range_m: {beyond}\n"))
+    with pytest.raises(ConfigError, match=rf"soccer.yaml: .*shot_range_m \({beyond} m\) must be "
+                                          r"at most max_kick_distance_m"):
         load(SoccerSpec, bad)
 
 
