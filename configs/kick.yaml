@@ -308,6 +308,14 @@ power:
   - {distance_m: 3.5, duration_s: 0.15, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
   - {distance_m: 4.74, duration_s: 0.13, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
   - {distance_m: 6.22, duration_s: 0.11, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
+  # The far kick: the forward kick optimised for distance (`optimize kick --objective distance
+  # --budget 384 --seed 0`, then `--budget 192` from it when the motors' targets came to be
+  # interpolated over the cycle; 0.09 s with the cruise time law). It swings the sole by 35
+  # deg and strikes lower; that change to Table 1 fades out toward 45 deg. Its aim is not
+  # calibrated (aim_offset_deg 0: the offsets of Table 1 were fitted on the flat-sole kick).
+  # On the own ball-ground contact it went 7.27 / 7.84 / 7.37 m, errors -0.9 / -0.5 / -0.7
+  # deg (`kick --ball 0.15,-0.05 --direction 0 --distance D --no-walk --seed K`, K = 0, 1, 2,
+  # D its entry's distance); on Bullet's, 3.01 / 3.04 m (seeds 0, 1).
   - {distance_m: 7.49, duration_s: 0.09, a: 0.046, b: 0.067, hP0: 0.027, hP1: 0.027, hP2: 0.043, hP3: 0.076, strike_shift_m: -0.018, sole_swing_deg: 34.7, aim_offset_deg: 0.0}
 
 # The power of kicks across the body (taken with a weight rising from 0 at 0 deg to 1 at 45,
