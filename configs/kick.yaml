@@ -287,7 +287,8 @@ power:
   # The plateau (1.50 to 1.57 m from 0.18 to 0.32 s): its slow end (1.57 m, entered as 1.56
   # so that the distances increase) is the flat kick's top. (Its fast end, 0.18 s, was the
   # top until the slowed far kick below: the values interpolated between it and the far kick
-  # at 0.19 s, asked 2.0 m, went 2.79 m, farther than either: bench kick-power, 1a64857.)
+  # at 0.19 s, asked 2.0 m, went 2.79 m, farther than either: bench kick-power, 1a64857;
+  # its JSON was overwritten by the rerun on bb24be5.)
   - {distance_m: 1.56, duration_s: 0.32, a: 0.08, b: 0.07}
   # Farther: the far kick (last entry, below) slowed. Its Kick phase at 0.28 / 0.25 / 0.22 /
   # 0.19 / 0.17 / 0.15 / 0.13 / 0.11 s went 1.44, 1.43, 1.36 / 1.62, 1.74, 1.62 / 1.95, 1.93,
@@ -295,9 +296,10 @@ power:
   # 5.88, 6.77 m from #2 without a walk (`kick --ball 0.15,-0.05 --direction 0 --distance
   # 7.49 --no-walk --seed K --params P`, K = 0, 1, 2, P this file with that duration), and
   # 1.43, 1.56, 1.49 / 1.86, 1.89, 1.62 / 2.19, 2.12, 2.03 / 2.32, 2.41, 2.37 / 3.13, 2.83,
-  # 2.51 / 3.81, 4.05, 2.78 / 5.29, 5.52, 4.16 / 5.98, 5.93, 6.52 m after the walk from a ball
+  # 2.51 / 3.82, 4.05, 2.78 / 5.29, 5.52, 4.16 / 5.98, 5.93, 6.52 m after the walk from a ball
   # 0.2 m ahead between the feet (`kick --ball 0.2,0 ...` without --no-walk); each entry's
-  # distance is the mean of its six. (Before, these entries interpolated the flat kick's
+  # distance is the mean of its six (the last entry's, below, of its three). (Before, these
+  # entries interpolated the flat kick's
   # values toward the far kick's: 2.9 m asked went 2.93 / 3.31 / 3.22 m from #2 but 2.72 /
   # 2.81 / 2.79 after the walk, and the 3 m passes of `bench pass` fell short: 6 of 7 on seed
   # 1.) Between 1.56 and 1.73 m the flat kick's values and the far kick's are interpolated.
@@ -410,8 +412,9 @@ reposition:
   retry_tolerance_m: 0.01
   # (The distances below, 2.8 and 2.9 m asked, were measured on Bullet's ball-ground contact,
   # where power's last entry, the optimised far kick, went 2.9 to 3.0 m. On the own contact
-  # (configs/sim.yaml) that kick goes 7.5 m; asked 2.35 to 7.49 m, it is slowed (0.19 to
-  # 0.09 s: power). The walks, the spot and the lean were not tuned again for it.)
+  # (configs/sim.yaml) that kick goes 7.5 m; asked 1.73 to 7.49 m, it is slowed (0.25 to
+  # 0.09 s; between 1.56 and 1.73 m its values and the flat kick's are interpolated: power).
+  # The walks, the spot and the lean were not tuned again for it.)
   # A kick asked farther than the flat-sole kick goes (the power table) swings the sole; that
   # kick was optimised with the ball at #2 (ahead of the kicking foot), and from a ball 0.2 m
   # ahead between the feet it rolled 1.5 m, not 2.9 m (bench pass, 3 m straight ahead): such

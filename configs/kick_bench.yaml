@@ -42,8 +42,10 @@ trial:
   max_ball_sigma_m: 0.01
   rest_speed_mps: 0.01
   rest_hold_s: 0.5
-  # On the own ball-ground contact (configs/sim.yaml) a 1.1 m kick rolls for about 6 s (4.8 s
-  # on Bullet's), and after a walk the contact comes up to 10 s after the command: with 14 s,
+  # On the own ball-ground contact (configs/sim.yaml) a kick's ball rolls about 5 s (4.7 to
+  # 5.6 s from contact to rest in bench kick; a ball sliding off at 0.75 m/s rolled 1.11 m in
+  # 5.4 s, on Bullet's contact 1.10 m in 4.8 s), and after a walk the contact comes up to 10 s
+  # after the command: with 14 s,
   # 6 of the 150 kicks of `bench kick --seed 0` ended with the ball still rolling.
   timeout_s: 20.0
   keyframe_timeout_s: 40.0   # the keyframe kick first walks around the ball (up to 25 s)

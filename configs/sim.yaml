@@ -61,8 +61,9 @@ ball:
   linear_damping: 0.05
   angular_damping: 0.0
   # Bullet caps a body's speeds (its default 100 rad/s: this ball could not roll faster than
-  # 4.2 m/s, and the own contact's friction then fought a lasting slip). Kicks leave the foot
-  # at 1.4 m/s at most (33 rad/s rolling), so only bench world-model --measure-ball saw it.
+  # 4.2 m/s, and the own contact's friction then fought a lasting slip). The far kick's ball
+  # left the foot at up to 1.6 m/s, the keyframe kick's at 2.1 m/s (50 rad/s rolling): only
+  # bench world-model --measure-ball's 6 m/s roll met the cap.
   max_spin_radps: 1000.0
   # A soft contact (spring and damper) instead of the rigid one. With the rigid contact the
   # solver pushes the ball out of the foot by contact_erp of its penetration per step, and a

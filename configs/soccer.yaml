@@ -32,7 +32,7 @@ ball_play:
   # beats that pass by 0.03); a goal 1 of 7 open 2.6 m away 0.35, above the carry. Beyond
   # the range no shot is considered: 2.7 m, below the farthest kick (max_kick_distance_m,
   # 2.87 to 2.97 m measured with the smoothstep time law, 3.01 and 3.04 with cruise, on
-  # Bullet's ball-ground contact; 3.5 m on the own one) by the goal's off-centre points in front of the goal (2.77 m to
+  # Bullet's ball-ground contact; on the own one the cap is 3.5 m, the far kick 7.5 m) by the goal's off-centre points in front of the goal (2.77 m to
   # the farthest one sampled); from the side they lie farther (up to 3.3 m near the goal
   # line), and a shot there at the nearest open point may stop short. Checked on loading: at
   # most max_kick_distance_m.
