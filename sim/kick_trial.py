@@ -199,6 +199,19 @@ def run_kick_trial(trial: KickTrial, trace: bool = False) -> dict:
     return result
 
 
+def count_timed_out(results: list[dict]) -> int:
+    """How many trials ended at their bench config's timeout_s (`timed_out`: the ball perhaps
+    still rolling, its distance short)."""
+    return sum(bool(r.get("timed_out")) for r in results)
+
+
+def warn_timed_out(count: int) -> None:
+    """The warning every benchmark built on kick trials prints when `count` of them timed out."""
+    if count:
+        print(f"warning: {count} trials ended at the timeout (configs/kick_bench.yaml "
+              f"trial.timeout_s), their balls perhaps still rolling")
+
+
 def kick_contact(touches: list[tuple[int, float, set[int]]], decided_s: float | None,
                  request_s: float | None, kicking_links: set[int] | None
                  ) -> tuple[float | None, int]:

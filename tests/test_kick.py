@@ -569,6 +569,17 @@ def test_a_trial_that_ends_at_its_timeout_says_so(tmp_path):
     assert result["timed_out"] and result["rest_time_s"] is None
 
 
+def test_the_benchmarks_count_and_warn_of_trials_that_timed_out(capsys):
+    from sim.kick_trial import count_timed_out, warn_timed_out
+
+    results = [{"timed_out": True}, {"timed_out": False}, {}, {"timed_out": True}]
+    assert count_timed_out(results) == 2
+    warn_timed_out(2)
+    assert "warning: 2 trials ended at the timeout" in capsys.readouterr().out
+    warn_timed_out(0)
+    assert capsys.readouterr().out == ""
+
+
 def test_changed_kick_parameter_files_load_as_written_and_are_removed_after_use(spec):
     """The benchmarks and the optimiser hand trials changed kick parameters as files; they
     used to stay in the temporary directory, one per curve, duration or rollout."""

@@ -29,7 +29,7 @@ from configs.bench_schema import KickBenchSpec
 from configs.keyframe_schema import KeyframeKickSpec
 from sim.benchmarks.kick import BENCH_CONFIG, jittered, trial_seed
 from sim.commands.common import add_common, positive_int, write_json
-from sim.kick_trial import KickTrial, run_trial_job
+from sim.kick_trial import KickTrial, count_timed_out, run_trial_job, warn_timed_out
 from sim.parallel import run_many
 
 KICKERS = ("omni", "keyframe")
@@ -231,6 +231,7 @@ def run(args: argparse.Namespace) -> int:
     jobs = (straight_jobs(spec, keyframe, args.seed, straight, args.bench_config)
             + comparison_jobs(spec, args.seed, trials, directions, args.bench_config))
     results = run_many(run_job, jobs, args.workers, progress="kicks")
+    warn_timed_out(count_timed_out(results))
     out = summarise(results, spec, directions)
     print_table(out, directions)
     if args.plot:

@@ -21,7 +21,7 @@ from configs.kick_schema import KickSpec
 from sim.benchmarks.paper import paper_results
 from sim.commands.common import add_common, positive_int, write_json
 from behaviors.kick.planner import wrap
-from sim.kick_trial import KickTrial, run_trial_job
+from sim.kick_trial import KickTrial, count_timed_out, run_trial_job, warn_timed_out
 from sim.parallel import run_many
 
 BENCH_CONFIG = CONFIG_DIR / "kick_bench.yaml"
@@ -163,7 +163,7 @@ def summarise(results: list[dict], spec: KickBenchSpec) -> dict:
         "standing_contact_time_s": standing_contact_times(made),
         "trials_touched_before_kick": sum(r.get("touches_before_kick", 0) > 0 for r in made),
         # trials that ended at the bench config's timeout_s, the ball perhaps still rolling
-        "trials_timed_out": sum(bool(r.get("timed_out")) for r in results),
+        "trials_timed_out": count_timed_out(results),
     }
     summary.update(slip_summary(results))
     return {"summary": summary, "cells": cells}
@@ -236,9 +236,7 @@ def run(args: argparse.Namespace) -> int:
           f"{s['mean_abs_error_deg']} deg  max {s['max_abs_error_deg']} deg  falls {s['falls']}  "
           f"mean distance {s['mean_distance_m']} m  max std {s['max_std_mm']} mm  "
           f"(paper: 13/15 cells, 1.04 deg mean, 1.88 deg max)")
-    if s["trials_timed_out"]:
-        print(f"warning: {s['trials_timed_out']} trials ended at the timeout (configs/"
-              f"kick_bench.yaml trial.timeout_s), their balls perhaps still rolling")
+    warn_timed_out(s["trials_timed_out"])
     if args.plot:
         plot(results, spec, args.plot)
     write_json(args.json, {"benchmark": "kick", "seed": args.seed, "trials_per_cell": trials,

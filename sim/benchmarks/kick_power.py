@@ -20,7 +20,8 @@ from configs.kick_schema import KickSpec, PowerPoint
 from sim.benchmarks.kick import BENCH_CONFIG, trial_seed
 from sim.commands import CommandError
 from sim.commands.common import add_common, positive_int, write_json
-from sim.kick_trial import KickTrial, kick_params_files, run_trial_job
+from sim.kick_trial import (KickTrial, count_timed_out, kick_params_files, run_trial_job,
+                             warn_timed_out)
 from sim.parallel import run_many
 
 
@@ -48,6 +49,7 @@ def measure(args, bench) -> dict:
             for job in _trials(bench, args.seed, args.trials, int(100 * d), distance_m=d,
                                params_path=params)]
     results = run_many(run_trial_job, jobs, args.workers, progress="kicks")
+    warn_timed_out(count_timed_out(results))
     rows = []
     for d in bench.power.distances_m:
         reached = [r["distance_m"] for r in results if r["distance_request_m"] == d and r["kicked"]]
@@ -76,6 +78,7 @@ def calibrate(args, bench) -> dict:
                 update={"duration_s": duration})}))
             jobs += _trials(bench, args.seed, args.trials, 1000 + k, params_path=params)
         results = run_many(run_trial_job, jobs, args.workers, progress="sweep")
+    warn_timed_out(count_timed_out(results))
     sweep = []
     for k, duration in enumerate(bench.power.sweep_durations_s):
         reached = [r["distance_m"] for r in results[k * args.trials:(k + 1) * args.trials]

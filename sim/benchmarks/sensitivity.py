@@ -20,7 +20,8 @@ from configs.bench_schema import KickBenchSpec
 from configs.kick_schema import KickSpec
 from sim.benchmarks.kick import BENCH_CONFIG, trial_seed
 from sim.commands.common import add_common, positive_int, write_json
-from sim.kick_trial import KickTrial, kick_params_files, run_trial_job
+from sim.kick_trial import (KickTrial, count_timed_out, kick_params_files, run_trial_job,
+                             warn_timed_out)
 from sim.parallel import run_many
 
 
@@ -63,6 +64,7 @@ def run(args: argparse.Namespace) -> int:
                                  bench_config=str(args.bench_config)))
                 for i, xy in enumerate(grid)]
         results = run_many(run_trial_job, jobs, args.workers, progress="grid")
+    warn_timed_out(count_timed_out(results))
     grid_points = len(xs) * len(ys)
     results, nominal = results[:grid_points], results[grid_points:]
     nominal_distance = float(np.mean([r["distance_m"] for r in nominal]))
